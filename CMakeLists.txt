@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(sdm VERSION 0.1.0 LANGUAGES C CXX)
+
+# sdm: Self-organizing Deformable Model fitting engine.
+# Every dependency is a Debian 12 package found here; nothing is built from source in the tree.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SDM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SDM_BUILD_TESTS "Build the test suite" ON)
+
+include(cmake/SdmWarnings.cmake)
+if(SDM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(embree 3.13 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(host)
+add_subdirectory(tools)
+if(SDM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

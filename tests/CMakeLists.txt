@@ -1,0 +1,35 @@
+# tests/ mirrors the source folders: one Catch2 binary per folder, every TEST_CASE registered
+# with CTest. Tests tagged [slow] are the larger cases; CI runs them too.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(sdm_test_main STATIC test_main.cpp)
+target_link_libraries(sdm_test_main PUBLIC Catch2::Catch2)
+
+file(GLOB SDM_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+
+function(sdm_test_module name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_executable(${name} ${sources} ${SDM_TEST_SUPPORT_SOURCES})
+  target_link_libraries(${name} PRIVATE sdm_test_main ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SDM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    SDM_CLI_PATH="$<TARGET_FILE:sdm>"
+    SDM_NODE_PATH="${SDM_NODE_EXECUTABLE}")
+  add_dependencies(${name} sdm)
+  sdm_set_warnings(${name})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/")
+endfunction()
+
+find_program(SDM_NODE_EXECUTABLE node REQUIRED)
+
+sdm_test_module(sdm_mesh_tests mesh sdm_io sdm_mesh sdm_primitives)
+sdm_test_module(sdm_io_tests io sdm_io sdm_primitives)
+sdm_test_module(sdm_io_gltf_tests io/gltf sdm_io sdm_primitives)
+sdm_test_module(sdm_primitives_tests primitives sdm_primitives sdm_mesh sdm_io)
+sdm_test_module(sdm_cli_tests cli sdm_io sdm_mesh sdm_primitives)
+sdm_test_module(sdm_geometry_tests geometry sdm_geometry sdm_primitives sdm_mesh)
+sdm_test_module(sdm_fit_tests fit sdm_fit sdm_eval sdm_io sdm_primitives)
+sdm_test_module(sdm_eval_tests eval sdm_eval sdm_io sdm_primitives)
