@@ -1,0 +1,13 @@
+#pragma once
+// PLY reading and writing. See mesh_io.h for the contract every format follows.
+#include <filesystem>
+#include <ostream>
+
+#include "mesh/mesh.h"
+
+namespace sdm {
+
+Mesh readPly(const std::filesystem::path& path);
+void writePly(const Mesh& mesh, std::ostream& out);
+
+}  // namespace sdm
