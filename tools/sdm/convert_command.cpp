@@ -1,0 +1,27 @@
+// sdm convert IN OUT: rewrite a mesh in another format, keeping every attribute the target
+// format can carry (a glTF written back as glTF keeps everything).
+#include <iostream>
+
+#include "commands.h"
+#include "io/atomic_file.h"
+#include "io/mesh_io.h"
+
+namespace sdm::cli {
+
+void addConvertCommand(CLI::App& app) {
+  auto in = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand("convert", "Convert a mesh between formats (.gltf .glb .obj .ply .off; STL read only)");
+  command->add_option("IN", *in, "Input mesh")->required();
+  command->add_option("OUT", *out, "Output mesh; its extension picks the format")->required();
+  command->callback([in, out] {
+    formatFromPath(*out);  // refuse an unknown output format before reading anything
+    refuseOverwritingInput(*out, *in);
+    const Mesh mesh = readMesh(*in);
+    writeMesh(mesh, *out);
+    std::cerr << "sdm convert: wrote " << *out << " (" << mesh.vertexCount() << " vertices, " << mesh.faceCount()
+              << " faces)\n";
+  });
+}
+
+}  // namespace sdm::cli

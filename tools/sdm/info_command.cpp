@@ -1,0 +1,113 @@
+// sdm info FILE: the validation report, and whether the mesh can be fitted.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "core/errors.h"
+#include "io/mesh_io.h"
+#include "mesh/mesh_report.h"
+
+namespace sdm::cli {
+namespace {
+
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+};
+
+std::string formatName(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Gltf: return "glTF";
+    case MeshFormat::Glb: return "GLB";
+    case MeshFormat::Obj: return "OBJ";
+    case MeshFormat::Ply: return "PLY";
+    case MeshFormat::Off: return "OFF";
+    case MeshFormat::Stl: return "STL";
+  }
+  return "?";
+}
+
+std::string vec(const glm::vec3& v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return out.str();
+}
+
+void printText(const MeshReport& r, const InfoOptions& options, MeshFormat format) {
+  auto row = [](const char* key, const std::string& value) { std::printf("%-16s %s\n", key, value.c_str()); };
+  row("file", options.file + " (" + formatName(format) + ")");
+  row("vertices", std::to_string(r.vertices) + " (" + std::to_string(r.distinctPositions) + " distinct positions, " +
+                      std::to_string(r.duplicateVertices) + " duplicates)");
+  row("faces", std::to_string(r.faces));
+  std::ostringstream diagonal;
+  diagonal << r.diagonal();
+  row("bounding box", vec(r.boundsMin) + " .. " + vec(r.boundsMax) + ", diagonal " + diagonal.str());
+  row("components", std::to_string(r.components));
+  row("boundary edges", std::to_string(r.boundaryEdges));
+  row("non-manifold", std::to_string(r.nonManifoldEdges) + " edges, " + std::to_string(r.nonManifoldVertices) + " vertices");
+  std::string orientation = r.inconsistentEdges ? std::to_string(r.inconsistentEdges) + " edges inconsistent" : "consistent";
+  if (r.signedVolume) {
+    std::ostringstream volume;
+    volume << *r.signedVolume;
+    orientation += (*r.signedVolume > 0 ? ", outward (signed volume " : ", inward (signed volume ") + volume.str() + ")";
+  }
+  row("orientation", orientation);
+  row("euler", std::to_string(r.eulerCharacteristic));
+  row("genus", r.genus ? std::to_string(*r.genus) : std::string("undefined (not a closed connected manifold)"));
+  row("degenerate", std::to_string(r.degenerateFaces) + " faces");
+  row("non-finite", std::to_string(r.nonFiniteCoordinates) + " vertices");
+  row("unreferenced", std::to_string(r.unreferencedVertices) + " vertices");
+  row("fit-able", r.fittable() ? "yes" : "no: " + r.problems.front().what + " (" + r.problems.front().where + ")");
+}
+
+void printJson(const MeshReport& r, const InfoOptions& options, MeshFormat format) {
+  nlohmann::json j;
+  j["file"] = options.file;
+  j["format"] = formatName(format);
+  j["vertices"] = r.vertices;
+  j["distinct_positions"] = r.distinctPositions;
+  j["duplicate_vertices"] = r.duplicateVertices;
+  j["faces"] = r.faces;
+  j["bounds_min"] = {r.boundsMin.x, r.boundsMin.y, r.boundsMin.z};
+  j["bounds_max"] = {r.boundsMax.x, r.boundsMax.y, r.boundsMax.z};
+  j["diagonal"] = r.diagonal();
+  j["components"] = r.components;
+  j["edges"] = r.edges;
+  j["boundary_edges"] = r.boundaryEdges;
+  j["non_manifold_edges"] = r.nonManifoldEdges;
+  j["non_manifold_vertices"] = r.nonManifoldVertices;
+  j["inconsistent_edges"] = r.inconsistentEdges;
+  j["euler_characteristic"] = r.eulerCharacteristic;
+  j["genus"] = r.genus ? nlohmann::json(*r.genus) : nlohmann::json(nullptr);
+  j["signed_volume"] = r.signedVolume ? nlohmann::json(*r.signedVolume) : nlohmann::json(nullptr);
+  j["degenerate_faces"] = r.degenerateFaces;
+  j["non_finite_vertices"] = r.nonFiniteCoordinates;
+  j["unreferenced_vertices"] = r.unreferencedVertices;
+  j["fittable"] = r.fittable();
+  j["problems"] = nlohmann::json::array();
+  for (const MeshProblem& p : r.problems) j["problems"].push_back({{"what", p.what}, {"where", p.where}});
+  std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* command = app.add_subcommand("info", "Validate a mesh and say whether it can be fitted (exit 0 yes, 2 no)");
+  command->add_option("FILE", options->file, "Mesh file (.gltf .glb .obj .ply .off .stl)")->required();
+  command->add_flag("--json", options->json, "Print the report as JSON");
+  command->callback([options] {
+    const MeshFormat format = formatFromPath(options->file);
+    const Mesh mesh = readMesh(options->file);
+    const MeshReport report = inspectMesh(mesh);
+    if (options->json) printJson(report, *options, format);
+    else printText(report, *options, format);
+    if (!report.fittable()) throw InputError(firstProblemLine(report, options->file));
+  });
+}
+
+}  // namespace sdm::cli
