@@ -1,0 +1,159 @@
+#include "geometry/triangle_scene.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "geometry/embree_device.h"
+#include "geometry/triangle_geometry.h"
+
+namespace sdm {
+namespace {
+
+// Query state handed to Embree's point-query callback through userPtr (never globals).
+struct PointQueryState {
+  const TriangleScene* scene;
+  glm::vec3 query;
+  SurfaceHit best;
+};
+
+template <typename Score>
+bool visitFace(RTCPointQueryFunctionArguments* args, Score score) {
+  auto* state = static_cast<PointQueryState*>(args->userPtr);
+  const std::uint32_t face = args->primID;
+  const glm::uvec3 t = state->scene->triangles()[face];
+  const auto p = state->scene->positions();
+  SurfaceHit hit;
+  if (!score(state->query, p[t.x], p[t.y], p[t.z], hit)) return false;
+  if (hit.distance >= args->query->radius) return false;
+  hit.face = face;
+  hit.valid = true;
+  state->best = hit;
+  args->query->radius = hit.distance;  // shrink the search ball: only closer faces are visited next
+  return true;
+}
+
+bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
+  return visitFace(args, [](const glm::vec3& q, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, SurfaceHit& hit) {
+    const ClosestOnTriangle closest = closestPointOnTriangle(q, a, b, c);
+    hit.point = closest.point;
+    hit.bary = closest.bary;
+    hit.distance = std::sqrt(closest.distanceSquared);
+    return true;
+  });
+}
+
+bool footInsideCallback(RTCPointQueryFunctionArguments* args) {
+  return visitFace(args, [](const glm::vec3& q, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, SurfaceHit& hit) {
+    const glm::vec3 n = triangleAreaVector(a, b, c);
+    const float n2 = glm::dot(n, n);
+    if (!(n2 > 0.0f)) return false;
+    const float signedHeight = glm::dot(q - a, n) / std::sqrt(n2);
+    const glm::vec3 foot = q - signedHeight * (n / std::sqrt(n2));
+    // Barycentric coordinates of the foot from sub-triangle areas.
+    const float u = glm::dot(triangleAreaVector(foot, b, c), n) / n2;
+    const float v = glm::dot(triangleAreaVector(a, foot, c), n) / n2;
+    const float w = 1.0f - u - v;
+    constexpr float kSlack = -1e-6f;  // a foot on a shared edge belongs to both faces
+    if (u < kSlack || v < kSlack || w < kSlack) return false;
+    hit.point = foot;
+    hit.bary = {u, v, w};
+    hit.distance = std::fabs(signedHeight);
+    return true;
+  });
+}
+
+struct NearState {
+  const std::function<void(std::uint32_t)>* visit;
+};
+
+bool forEachCallback(RTCPointQueryFunctionArguments* args) {
+  (*static_cast<NearState*>(args->userPtr)->visit)(args->primID);
+  return false;
+}
+
+}  // namespace
+
+TriangleScene::TriangleScene(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles)
+    : vertexCount_(positions.size()), triangles_(triangles.begin(), triangles.end()) {
+  EmbreeDevice& device = EmbreeDevice::shared();
+  vertices_.assign(positions.size() * 3 + 4, 0.0f);
+  std::memcpy(vertices_.data(), positions.data(), positions.size() * sizeof(glm::vec3));
+  scene_ = rtcNewScene(device.handle());
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  geometry_ = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetSharedGeometryBuffer(geometry_, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(), 0,
+                             sizeof(float) * 3, positions.size());
+  rtcSetSharedGeometryBuffer(geometry_, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(), 0,
+                             sizeof(glm::uvec3), triangles_.size());
+  rtcSetGeometryBuildQuality(geometry_, RTC_BUILD_QUALITY_REFIT);
+  rtcCommitGeometry(geometry_);
+  rtcAttachGeometry(scene_, geometry_);
+  rtcCommitScene(scene_);
+  device.check("building a triangle scene");
+}
+
+TriangleScene::~TriangleScene() {
+  if (geometry_) rtcReleaseGeometry(geometry_);
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+void TriangleScene::updatePositions(std::span<const glm::vec3> positions) {
+  std::memcpy(vertices_.data(), positions.data(), std::min(positions.size(), vertexCount_) * sizeof(glm::vec3));
+  rtcUpdateGeometryBuffer(geometry_, RTC_BUFFER_TYPE_VERTEX, 0);
+  rtcCommitGeometry(geometry_);
+  rtcCommitScene(scene_);
+  EmbreeDevice::shared().check("updating a triangle scene");
+}
+
+SurfaceHit TriangleScene::closestPoint(const glm::vec3& query, float maxDistance) const {
+  RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  PointQueryState state{this, query, {}};
+  rtcPointQuery(scene_, &pointQuery, &context, closestPointCallback, &state);
+  return state.best;
+}
+
+SurfaceHit TriangleScene::nearestFootInside(const glm::vec3& query, float maxDistance) const {
+  RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  PointQueryState state{this, query, {}};
+  rtcPointQuery(scene_, &pointQuery, &context, footInsideCallback, &state);
+  return state.best;
+}
+
+RayHit TriangleScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear, float tFar) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rayHit{};
+  rayHit.ray.org_x = origin.x;
+  rayHit.ray.org_y = origin.y;
+  rayHit.ray.org_z = origin.z;
+  rayHit.ray.dir_x = direction.x;
+  rayHit.ray.dir_y = direction.y;
+  rayHit.ray.dir_z = direction.z;
+  rayHit.ray.tnear = tNear;
+  rayHit.ray.tfar = tFar;
+  rayHit.ray.mask = 0xFFFFFFFFu;
+  rayHit.ray.flags = 0;
+  rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &context, &rayHit);
+  RayHit hit;
+  if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.valid = true;
+  hit.face = rayHit.hit.primID;
+  hit.t = rayHit.ray.tfar;
+  hit.bary = {1.0f - rayHit.hit.u - rayHit.hit.v, rayHit.hit.u, rayHit.hit.v};
+  return hit;
+}
+
+void TriangleScene::forEachFaceNear(const glm::vec3& centre, float radius, const std::function<void(std::uint32_t)>& visit) const {
+  RTCPointQuery pointQuery{centre.x, centre.y, centre.z, 0.0f, radius};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  NearState state{&visit};
+  rtcPointQuery(scene_, &pointQuery, &context, forEachCallback, &state);
+}
+
+}  // namespace sdm

@@ -1,0 +1,50 @@
+#pragma once
+// An Embree scene over one triangle mesh, built once and queried many times from any thread:
+// closest points, the paper's "perpendicular foot inside the face" correspondence, rays, and
+// faces near a point. Positions can be updated in place (refit) when the mesh moves.
+#include <embree3/rtcore.h>
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "geometry/surface_hit.h"
+
+namespace sdm {
+
+class TriangleScene {
+ public:
+  TriangleScene(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles);
+  ~TriangleScene();
+  TriangleScene(const TriangleScene&) = delete;
+  TriangleScene& operator=(const TriangleScene&) = delete;
+
+  /// Moves the vertices (same count) and refits the hierarchy.
+  void updatePositions(std::span<const glm::vec3> positions);
+
+  /// Closest point on the mesh within maxDistance (invalid hit if none).
+  SurfaceHit closestPoint(const glm::vec3& query,
+                          float maxDistance = std::numeric_limits<float>::infinity()) const;
+
+  /// Among faces whose plane's perpendicular foot from `query` lies inside the face, the one with
+  /// the smallest distance (eq. 3's corresponding face), within maxDistance.
+  SurfaceHit nearestFootInside(const glm::vec3& query, float maxDistance) const;
+
+  /// First hit of the ray origin + t * direction (direction need not be unit) with t in (tNear, tFar).
+  RayHit intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear, float tFar) const;
+
+  /// Calls visit(face) for every face whose bounding box may touch the ball (centre, radius).
+  void forEachFaceNear(const glm::vec3& centre, float radius, const std::function<void(std::uint32_t)>& visit) const;
+
+  std::span<const glm::vec3> positions() const { return {reinterpret_cast<const glm::vec3*>(vertices_.data()), vertexCount_}; }
+  std::span<const glm::uvec3> triangles() const { return triangles_; }
+
+ private:
+  std::vector<float> vertices_;  // x y z per vertex, padded: Embree reads 16 bytes past the last
+  std::size_t vertexCount_ = 0;
+  std::vector<glm::uvec3> triangles_;
+  RTCScene scene_ = nullptr;
+  RTCGeometry geometry_ = nullptr;
+};
+
+}  // namespace sdm
