@@ -1,0 +1,58 @@
+#pragma once
+// The quality ruler: how well a mesh (a fit's output) matches a target surface, and whether it is
+// still a clean surface (orientation, self-intersections, distortion against its source).
+// `sdm eval` prints it and the fitter's report embeds it; docs/metrics.md defines every figure.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "eval/distance_stats.h"
+#include "eval/distortion.h"
+#include "fit/target_surface.h"
+
+namespace sdm {
+
+struct QualityOptions {
+  std::size_t samples = 100000;    // random points on each surface, besides its vertices
+  std::uint64_t seed = 1;          // the same seed gives the same figures
+  double coverageFraction = 0.01;  // of the target's diagonal: what counts as "covered"
+  // How far a control point looks for its face in error D. 0: the fitter's reach,
+  // 4 * meanControlSpacing + 0.02 * diagonal (energy_minimization.cpp), so the figure matches the
+  // fit log. The paper's unbounded search (the diagonal) is slow and lets points outside a
+  // vertex match faces across the shape; see docs/metrics.md.
+  double errorDMaxDistance = 0.0;
+};
+
+struct QualityReport {
+  std::size_t faces = 0;
+  std::size_t flippedFaces = 0;           // normal against the target's outward normal
+  std::size_t selfIntersectingPairs = 0;  // face pairs sharing no vertex that meet
+  std::size_t degenerateFaces = 0;        // no usable normal; neither flipped nor good
+  DistanceStats outputToTarget, targetToOutput;  // absolute units
+  double coverage = 0;          // fraction of target samples within coverageDistance of the output
+  double coverageDistance = 0;  // coverageFraction * targetDiagonal
+  double errorD = 0;            // the paper's eq. 3 against the target's control points
+  double targetDiagonal = 0;
+  std::optional<Distortion> distortion;        // when a source mesh was given
+  std::vector<std::uint32_t> flippedFaceList;  // ascending, for renderers
+
+  /// Every figure but flippedFaceList; distances also as percent of targetDiagonal.
+  nlohmann::json toJson() const;
+};
+
+/// Measures the mesh (positions, triangles) against `target`. With `sourcePositions` (one per
+/// vertex, the same triangles), also the distortion from source to output. Parallel; the result
+/// depends only on the inputs and options.seed.
+QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                              const TargetSurface& target, const QualityOptions& options = {},
+                              std::span<const glm::vec3> sourcePositions = {});
+
+/// |v - target.closest(v)| for every vertex (the fitter's "_ERROR" attribute).
+std::vector<float> vertexDistances(std::span<const glm::vec3> positions, const TargetSurface& target);
+
+}  // namespace sdm

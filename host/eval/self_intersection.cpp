@@ -1,0 +1,76 @@
+#include "eval/self_intersection.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "eval/triangle_intersection.h"
+
+namespace sdm {
+namespace {
+
+bool shareVertex(const glm::uvec3& s, const glm::uvec3& t) {
+  for (int i = 0; i < 3; ++i)
+    if (s[i] == t.x || s[i] == t.y || s[i] == t.z) return true;
+  return false;
+}
+
+struct Box {
+  glm::vec3 lo, hi;
+  bool overlaps(const Box& other) const {
+    return glm::all(glm::lessThanEqual(lo, other.hi)) && glm::all(glm::lessThanEqual(other.lo, hi));
+  }
+};
+
+}  // namespace
+
+std::vector<FacePair> findSelfIntersections(const TriangleScene& scene) {
+  const auto positions = scene.positions();
+  const auto triangles = scene.triangles();
+  std::vector<Box> boxes(triangles.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const glm::uvec3 t = triangles[f];
+    boxes[f] = {glm::min(positions[t.x], glm::min(positions[t.y], positions[t.z])),
+                glm::max(positions[t.x], glm::max(positions[t.y], positions[t.z]))};
+  }
+
+  tbb::enumerable_thread_specific<std::vector<FacePair>> found;
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> scratch;
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(triangles.size()), 64),
+                    [&](const tbb::blocked_range<std::uint32_t>& range) {
+    std::vector<FacePair>& pairs = found.local();
+    std::vector<std::uint32_t>& candidates = scratch.local();
+    for (std::uint32_t f = range.begin(); f < range.end(); ++f) {
+      const glm::uvec3 t = triangles[f];
+      const glm::vec3 a = positions[t.x], b = positions[t.y], c = positions[t.z];
+      // Any face that meets f meets f's bounding ball, so its box is among those the ball touches.
+      // The slack keeps faces that touch f exactly from being lost to rounding of the ball.
+      const glm::vec3 centre = (a + b + c) / 3.0f;
+      const float radius = std::max({glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)});
+      candidates.clear();
+      scene.forEachFaceNear(centre, radius * (1.0f + 1e-4f) + 1e-30f, [&](std::uint32_t g) {
+        if (g > f && boxes[f].overlaps(boxes[g]) && !shareVertex(t, triangles[g])) candidates.push_back(g);
+      });
+      // A face may sit in more than one leaf of the hierarchy (spatial splits): test it once.
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      for (std::uint32_t g : candidates) {
+        const glm::uvec3 s = triangles[g];
+        if (trianglesIntersect(glm::dvec3(a), glm::dvec3(b), glm::dvec3(c), glm::dvec3(positions[s.x]),
+                               glm::dvec3(positions[s.y]), glm::dvec3(positions[s.z])))
+          pairs.emplace_back(f, g);
+      }
+    }
+  });
+
+  std::vector<FacePair> all;
+  for (const auto& pairs : found) all.insert(all.end(), pairs.begin(), pairs.end());
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+}  // namespace sdm

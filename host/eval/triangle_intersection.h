@@ -1,0 +1,20 @@
+#pragma once
+// Triangle-triangle intersection in double precision. Every decision is the sign of an
+// orientation determinant (as in Guigue & Devillers 2003): no divisions, no epsilons to tune, and
+// coplanar pairs are decided by a 2D test in their common plane instead of falling through the
+// 3D one. Float input converted to double makes the determinants accurate far below float
+// resolution, though not exact in every case.
+#include <glm/vec3.hpp>
+
+namespace sdm {
+
+/// Whether the closed triangles abc and def share at least one point (touching counts).
+/// A triangle whose three corners are collinear (no plane) never intersects anything.
+bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                        const glm::dvec3& e, const glm::dvec3& f);
+
+/// Sign of the volume of tetrahedron abcd: > 0 when d lies on the side of plane abc that
+/// (b - a) x (c - a) points to.
+double orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+
+}  // namespace sdm
