@@ -1,0 +1,78 @@
+#pragma once
+// Everything a user can set for a fit, with the paper's defaults (eq. 21) and the readings that
+// work (docs/sdm-method.md part B). Unset values are resolved from the mesh sizes by
+// resolveParameters() and recorded in the report as "the parameters actually used".
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sdm {
+
+enum class FitMethod {
+  Sdm,    // the paper's method plus a fold-free finish (default)
+  Paper,  // the published algorithm with the readings that work
+  Som,    // plain Kohonen: Euclidean winner, no labels, no restarts, no energy step
+};
+
+enum class DensityMode {
+  Uniform,    // control points drawn in proportion to the area they stand for
+  Curvature,  // eq. 19: P_u = C_u / Z + beta, times the area
+};
+
+/// Feature constraint: template vertex `vertex` must end on the target point.
+struct FeaturePair {
+  std::uint32_t vertex = 0;
+  std::optional<std::uint32_t> targetVertex;  // a target vertex index, or
+  glm::vec3 point{0.0f};                      // an explicit position (projected onto the target)
+};
+
+struct FitOptions {
+  FitMethod method = FitMethod::Sdm;
+  std::uint64_t seed = 1;
+  std::size_t batch = 0;    // selections per batch; 0 = automatic; 1 = the paper's sequential order
+  int threads = 0;          // 0 = all cores
+  DensityMode density = DensityMode::Uniform;
+  double beta = 0.2;        // eq. 19's floor on the selection probability (relative to the mean)
+  std::size_t targetPoints = 0;  // control points; 0 = the target's vertices (or a primitive's default)
+  std::vector<FeaturePair> features;
+
+  // Learning (eqs. 9-12, 14, 21). Unset ones are resolved per mesh size.
+  double epsStart = 0.5, epsEnd = 0.05;
+  std::optional<double> sigmaStart;  // rings; default 3 * sqrt(Nv / 2562) (part B.3)
+  double sigmaEnd = 0.1;
+  double alpha = 0.3;
+  std::optional<double> eta0;        // selections per pass = eta0 * (number of control points)
+  std::optional<int> eta1;           // restarts after foldovers (paper: 5-7)
+  double restartFactor = 0.1;        // eq. 14's h1..h4
+  double zetaEdges = 1.0;            // SD >= -zeta, zeta in mean target edges (part B.2)
+  double tauSpacings = 2.0;          // anchor when a control point is within tau (in mean spacings)
+
+  // Energy minimization (eqs. 15, 18).
+  double w = 0.01;
+  double thetaE = 0.2;               // stop when D / (mean target edge)^2 < thetaE
+  int energySweeps = 0;              // 0 = automatic
+
+  // sdm's fold-free finish (fold_free_finish.h).
+  int finishSweeps = 0;      // 0 = automatic
+  int finishPullSweeps = -1; // -1 = automatic
+  double finishLambda = 1.0;
+
+  bool verbose = false;
+};
+
+/// The resolved numbers a fit runs with.
+struct FitParameters {
+  double epsStart, epsEnd, sigmaStart, sigmaEnd, alpha;
+  double eta0;
+  int eta1;
+  std::size_t selectionsPerPass;
+  std::size_t batch;
+  double zeta, tau;   // absolute lengths
+  double w, thetaE;
+  int energySweeps;
+};
+
+}  // namespace sdm

@@ -1,0 +1,42 @@
+#pragma once
+// One fit, start to end: the learning (paper section 3.3), the paper's restarts and energy
+// minimization, or sdm's fold-free finish, with a JSON report of what was done and how long it took.
+#include <nlohmann/json.hpp>
+
+#include <span>
+#include <vector>
+
+#include "core/progress.h"
+#include "fit/fit_backend.h"
+#include "fit/fit_options.h"
+#include "fit/target_surface.h"
+
+namespace sdm {
+
+/// A feature constraint resolved to welded template vertex and a point on the target.
+struct ResolvedFeature {
+  std::uint32_t vertex;
+  glm::vec3 point;
+  glm::vec3 normal;
+};
+
+struct FitProblem {
+  std::vector<glm::vec3> start;  // template positions, placed around the target (welded)
+  std::vector<glm::vec3> rest;   // template positions as modelled: the shapes the finish keeps
+  std::vector<glm::uvec3> triangles;
+  const TargetSurface* target = nullptr;
+  std::vector<ResolvedFeature> features;
+};
+
+struct FitOutcome {
+  std::vector<glm::vec3> positions;  // welded
+  std::vector<std::uint8_t> anchored;
+  nlohmann::json report;             // "parameters", "phases", "learning", "finish", ...
+};
+
+/// The parameters actually used for this mesh size.
+FitParameters resolveParameters(const FitOptions& options, std::size_t templateVertices, std::size_t controlPoints);
+
+FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBackend& backend, ProgressSink& progress);
+
+}  // namespace sdm

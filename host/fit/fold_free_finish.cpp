@@ -1,0 +1,126 @@
+#include "fit/fold_free_finish.h"
+
+#include <Eigen/Dense>
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "param/star_shape.h"
+#include "param/lifted_relaxation.h"
+#include "param/sphere_embedding.h"
+
+namespace sdm {
+namespace {
+
+using glm::dvec3;
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+glm::vec3 areaCentroid(std::span<const glm::vec3> p, std::span<const glm::uvec3> triangles) {
+  glm::dvec3 sum(0.0);
+  double total = 0.0;
+  for (const glm::uvec3& t : triangles) {
+    const double a = 0.5 * glm::length(glm::cross(glm::dvec3(p[t.y] - p[t.x]), glm::dvec3(p[t.z] - p[t.x])));
+    sum += a * glm::dvec3(p[t.x] + p[t.y] + p[t.z]) / 3.0;
+    total += a;
+  }
+  return glm::vec3(total > 0.0 ? sum / total : glm::dvec3(0.0));
+}
+
+// A surface's sphere map: radial projection when that is one-to-one (star-shaped about its
+// centroid), else the progressive embedding.
+std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles, bool& radial,
+                               ProgressSink& progress) {
+  const glm::vec3 centre = areaCentroid(positions, triangles);
+  radial = isStarShaped(positions, triangles, centre);
+  if (radial) {
+    std::vector<dvec3> sphere(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) sphere[i] = glm::normalize(dvec3(positions[i] - centre));
+    if (countInvertedOnSphere(sphere, triangles) == 0) return sphere;
+    radial = false;
+  }
+  SphereMapOptions options;
+  return embedOnSphere(positions, triangles, options, progress).positions;
+}
+
+// The rotation R maximizing sum w (R a) . b (Kabsch, via SVD).
+glm::dmat3 bestRotation(std::span<const dvec3> a, std::span<const dvec3> b) {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    h += Eigen::Vector3d(a[i].x, a[i].y, a[i].z) * Eigen::Vector3d(b[i].x, b[i].y, b[i].z).transpose();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+  glm::dmat3 out;
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) out[c][row] = r(row, c);
+  return out;
+}
+
+}  // namespace
+
+FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles,
+                            const MeshTopology& topology, std::span<const glm::vec3> learned, const TargetSurface& target,
+                            std::span<const FinishFeature> features, const FinishOptions& options, ProgressSink& progress) {
+  FinishResult result;
+  const std::size_t n = rest.size();
+  auto started = Clock::now();
+  bool targetRadial = false, templateRadial = false;
+  const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(),
+                             sphereMapOf(target.positions(), target.triangles(), targetRadial, progress));
+  result.report["target_sphere_map"] = {{"method", targetRadial ? "radial" : "progressive embedding"},
+                                        {"seconds", secondsSince(started)}};
+  started = Clock::now();
+  const std::vector<dvec3> own = sphereMapOf(rest, triangles, templateRadial, progress);
+  result.report["template_sphere_map"] = {{"method", templateRadial ? "radial" : "progressive embedding"},
+                                          {"seconds", secondsSince(started)}};
+
+  // The learning's correspondences on the target's sphere.
+  started = Clock::now();
+  std::vector<dvec3> learnedOnSphere(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
+    const TargetPoint p = target.closest(learned[v]);
+    learnedOnSphere[v] = atlas.toSphere(p.face, glm::dvec3(p.bary));
+  });
+  std::vector<double> boost(n, 1.0);
+  for (const FinishFeature& f : features) {
+    const TargetPoint p = target.closest(f.point);
+    learnedOnSphere[f.vertex] = atlas.toSphere(p.face, glm::dvec3(p.bary));
+    boost[f.vertex] = 50.0;
+  }
+  const glm::dmat3 rotation = bestRotation(own, learnedOnSphere);
+  LiftedMesh mesh;
+  mesh.sphere.resize(n);
+  for (std::size_t v = 0; v < n; ++v) mesh.sphere[v] = glm::normalize(rotation * own[v]);
+  mesh.at.resize(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { mesh.at[v] = atlas.locateAnywhere(mesh.sphere[v]); });
+  liftAll(atlas, mesh);
+  result.report["start_inverted_on_sphere"] = countInvertedOnSphere(mesh.sphere, triangles);
+
+  const ReferenceShapes reference = referenceShapes(rest, triangles, target.area(), options.areaFactor);
+  LiftedRelaxOptions relax;
+  relax.sweeps = options.sweeps;
+  relax.pullSweeps = options.pullSweeps;
+  relax.lambda = options.lambda;
+  const LiftedRelaxResult relaxed =
+      relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh, relax, progress);
+  progress.done("relaxing");
+  result.report["relax"] = {{"sweeps", relaxed.sweeps},
+                            {"inverted_on_sphere", relaxed.invertedOnSphere},
+                            {"seconds", relaxed.seconds}};
+
+  result.positions.resize(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
+    glm::vec3 p(mesh.surface[v]);
+    // On a primitive, the exact surface (the lift lies on its tessellation).
+    if (target.isExact()) p = target.closest(p).point;
+    result.positions[v] = p;
+  });
+  for (const FinishFeature& f : features) result.positions[f.vertex] = target.closest(f.point).point;
+  result.report["seconds"] = secondsSince(started);
+  return result;
+}
+
+}  // namespace sdm

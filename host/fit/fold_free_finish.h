@@ -1,0 +1,48 @@
+#pragma once
+// sdm's fold-free finish for mesh targets (docs/sdm-method.md part C; docs/fold-free.md).
+//
+// The learning leaves a mesh near the target with folds and webs (part B.6). The finish moves the
+// fit into a domain where fold-freeness can be kept by construction:
+//  1. the target gets a one-to-one map onto the sphere (sphere_embedding.h; radial projection for
+//     convex primitives), and so does the template (radial projection when it is star-shaped);
+//  2. each template vertex's learned position, taken to its closest target point, gives a sphere
+//     point: the correspondence the learning found;
+//  3. the template's own sphere map, rotated to best match those points, is a valid start: every
+//     face positive, the surface covered once;
+//  4. vertices move on the sphere (the barrier energy never lets a face turn over) while the
+//     energy is measured on the target, pulled toward the learned correspondences at first and
+//     toward feature points throughout (lifted_relaxation.h);
+//  5. the result is lifted onto the target.
+#include <nlohmann/json.hpp>
+
+#include <span>
+#include <vector>
+
+#include "core/progress.h"
+#include "fit/target_surface.h"
+#include "geometry/mesh_topology.h"
+
+namespace sdm {
+
+struct FinishFeature {
+  std::uint32_t vertex;
+  glm::vec3 point;
+};
+
+struct FinishOptions {
+  int sweeps = 60;
+  int pullSweeps = 30;
+  double lambda = 1.0;
+  std::span<const double> areaFactor;  // per template face (density control), or empty
+};
+
+struct FinishResult {
+  std::vector<glm::vec3> positions;
+  nlohmann::json report;
+};
+
+FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles,
+                            const MeshTopology& topology, std::span<const glm::vec3> learned, const TargetSurface& target,
+                            std::span<const FinishFeature> features, const FinishOptions& options, ProgressSink& progress);
+
+}  // namespace sdm

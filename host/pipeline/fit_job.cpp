@@ -1,0 +1,212 @@
+#include "pipeline/fit_job.h"
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/errors.h"
+#include "fit/feature_file.h"
+#include "geometry/triangle_geometry.h"
+#include "io/mesh_io.h"
+#include "mesh/mesh_report.h"
+#include "primitives/primitives.h"
+
+namespace sdm {
+namespace {
+
+bool isPrimitiveInput(const std::string& input) {
+  return looksLikePrimitiveSpec(input) && !std::filesystem::exists(input);
+}
+
+// A primitive target tessellated finely enough to give every template vertex something to win:
+// at least as many vertices as the template (10,242 at least), unless the user gave parameters.
+Mesh tessellateTarget(const PrimitiveSpec& spec, const PlacedPrimitive& placed, std::size_t minVertices, bool userSized) {
+  PlacedPrimitive p = placed;
+  if (!userSized) {
+    for (int step = 0; step < 12; ++step) {
+      const Mesh trial = makePrimitive(p.spec);
+      if (trial.vertexCount() >= minVertices) break;
+      if (spec.kind == "sphere" || spec.kind == "ellipsoid") {
+        if (p.spec.level >= 8) break;
+        ++p.spec.level;
+      } else if (spec.kind == "cylinder" || spec.kind == "capsule") {
+        p.spec.segments = int(p.spec.segments * 1.5);
+      } else {
+        p.spec.resolution = int(p.spec.resolution * 1.3);
+      }
+    }
+  }
+  return placedPrimitiveMesh(p);
+}
+
+nlohmann::json similarityJson(const Similarity& s) {
+  nlohmann::json rotation = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) rotation.push_back({s.rotation[0][r], s.rotation[1][r], s.rotation[2][r]});
+  return {{"scale", s.scale}, {"translation", {s.translation.x, s.translation.y, s.translation.z}}, {"rotation", rotation}};
+}
+
+nlohmann::json specJson(const PrimitiveSpec& s) {
+  return {{"kind", s.kind},
+          {"level", s.level},
+          {"radius", s.radius},
+          {"radii", {s.radii.x, s.radii.y, s.radii.z}},
+          {"height", s.height},
+          {"size", {s.size.x, s.size.y, s.size.z}},
+          {"segments", s.segments},
+          {"resolution", s.resolution},
+          {"center", {s.center.x, s.center.y, s.center.z}}};
+}
+
+}  // namespace
+
+std::vector<glm::vec3> recomputeNormals(const Welding& welding, std::span<const glm::vec3> welded,
+                                        std::span<const glm::uvec3> weldedTriangles) {
+  std::vector<glm::vec3> sum(welded.size(), glm::vec3(0.0f));
+  for (const glm::uvec3& t : weldedTriangles) {
+    const glm::vec3 n = triangleAreaVector(welded[t.x], welded[t.y], welded[t.z]);
+    sum[t.x] += n, sum[t.y] += n, sum[t.z] += n;
+  }
+  std::vector<glm::vec3> normals(welding.toWelded.size());
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const glm::vec3 n = sum[welding.toWelded[i]];
+    const float length = glm::length(n);
+    normals[i] = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  return normals;
+}
+
+PreparedFit prepareFit(const FitRequest& request) {
+  PreparedFit out;
+  // The template: a primitive, or a fit-able mesh file.
+  PrimitiveSpec templateSpec;
+  out.templateIsPrimitive = isPrimitiveInput(request.templateInput);
+  if (out.templateIsPrimitive) {
+    templateSpec = parsePrimitiveSpec(request.templateInput);
+    out.templateMesh = makePrimitive(templateSpec);
+    out.inputs["template"] = {{"primitive", specJson(templateSpec)}};
+  } else {
+    out.templateMesh = readMesh(request.templateInput);
+    requireFittable(out.templateMesh, request.templateInput);
+    out.inputs["template"] = {{"file", request.templateInput}};
+  }
+  out.inputs["template"]["vertices"] = out.templateMesh.vertexCount();
+  out.inputs["template"]["faces"] = out.templateMesh.faceCount();
+  out.welded = weld(out.templateMesh);
+
+  // The target: a primitive, a point cloud with normals, or a fit-able mesh file.
+  out.targetIsPrimitive = isPrimitiveInput(request.targetInput);
+  Mesh targetFile;
+  std::vector<std::uint32_t> targetToWelded;
+  PrimitiveSpec targetSpec;
+  bool pointCloud = false;
+  if (out.targetIsPrimitive) {
+    targetSpec = parsePrimitiveSpec(request.targetInput);
+  } else {
+    targetFile = readMesh(request.targetInput);
+    pointCloud = targetFile.triangles.empty();
+    if (pointCloud) {
+      if (targetFile.normals.size() != targetFile.vertexCount())
+        throw InputError(request.targetInput + ": a point-cloud target needs a normal per point (nx ny nz)");
+      if (targetFile.vertexCount() < 4) throw InputError(request.targetInput + ": a point-cloud target needs at least 4 points");
+      for (std::size_t i = 0; i < targetFile.vertexCount(); ++i) {
+        const glm::vec3 p = targetFile.positions[i], n = targetFile.normals[i];
+        if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(n.x + n.y + n.z) || !(glm::length(n) > 0.0f))
+          throw InputError(request.targetInput + ": point " + std::to_string(i) + " has a non-finite position or no normal");
+      }
+    } else {
+      requireFittable(targetFile, request.targetInput);
+    }
+  }
+
+  // Features: check indices against the template now, before any work.
+  std::vector<FeaturePair> features;
+  if (!request.featuresFile.empty()) {
+    features = readFeatureFile(request.featuresFile);
+    for (std::size_t i = 0; i < features.size(); ++i)
+      if (features[i].vertex >= out.templateMesh.vertexCount())
+        throw InputError(request.featuresFile + ": feature " + std::to_string(i) + " names template vertex " +
+                         std::to_string(features[i].vertex) + " but the template has " +
+                         std::to_string(out.templateMesh.vertexCount()) + " vertices");
+  }
+
+  // Build the target surface and place the two.
+  const FitOptions& options = request.options;
+  std::vector<glm::vec3> start = out.welded.positions;
+  if (out.targetIsPrimitive) {
+    PlacedPrimitive placed{targetSpec, {}};
+    placed.placement.translation = targetSpec.center;
+    placed.spec.center = glm::vec3(0.0f);
+    const bool place = request.placement == PlacementMode::Auto && !out.templateIsPrimitive;
+    if (place) placed = placePrimitiveInside(targetSpec, out.welded.positions, out.welded.triangles, request.primitiveFraction);
+    const bool userSized = request.targetInput.find(':') != std::string::npos;
+    const std::size_t minVertices = std::clamp<std::size_t>(out.welded.positions.size(), 10242, 200000);
+    out.targetMesh = tessellateTarget(targetSpec, placed, minVertices, userSized);
+    const WeldedMesh weldedTarget = weld(out.targetMesh);
+    out.target = std::make_unique<TargetSurface>(weldedTarget.positions, weldedTarget.triangles,
+                                                 placedPrimitiveSurface(placed), options.targetPoints, options.seed);
+    targetToWelded = weldedTarget.welding.toWelded;
+    out.inputs["target"] = {{"primitive", specJson(placed.spec)}, {"placement", similarityJson(placed.placement)},
+                            {"placed_automatically", place}};
+  } else if (pointCloud) {
+    out.targetMesh = targetFile;
+    out.target = std::make_unique<TargetSurface>(targetFile.positions, targetFile.normals);
+    targetToWelded.resize(targetFile.vertexCount());
+    for (std::uint32_t i = 0; i < targetToWelded.size(); ++i) targetToWelded[i] = i;
+    out.inputs["target"] = {{"file", request.targetInput}, {"point_cloud", true}};
+  } else {
+    out.targetMesh = targetFile;
+    const WeldedMesh weldedTarget = weld(targetFile);
+    out.target = std::make_unique<TargetSurface>(weldedTarget.positions, weldedTarget.triangles, nullptr,
+                                                 options.targetPoints, options.seed);
+    targetToWelded = weldedTarget.welding.toWelded;
+    out.inputs["target"] = {{"file", request.targetInput}};
+  }
+  out.inputs["target"]["vertices"] = out.targetMesh.vertexCount();
+  out.inputs["target"]["faces"] = out.targetMesh.faceCount();
+  out.inputs["target"]["control_points"] = out.target->controlPoints().size();
+  out.inputs["target"]["diagonal"] = out.target->diagonal();
+
+  if (request.placement == PlacementMode::Auto && (out.templateIsPrimitive || !out.targetIsPrimitive)) {
+    // The template encloses the target (the paper's assumption 2).
+    const Similarity s = encloseTarget(out.welded.positions, out.welded.triangles, out.target->controlPoints().positions);
+    for (glm::vec3& p : start) p = s.apply(p);
+    out.inputs["template"]["placement"] = similarityJson(s);
+  }
+  out.inputs["placement"] = request.placement == PlacementMode::Auto ? "auto" : "none";
+
+  out.problem.start = std::move(start);
+  out.problem.rest = out.welded.positions;
+  out.problem.triangles = out.welded.triangles;
+  out.problem.target = out.target.get();
+  for (const FeaturePair& f : features) {
+    glm::vec3 point = f.point;
+    if (f.targetVertex) {
+      if (*f.targetVertex >= targetToWelded.size())
+        throw InputError(request.featuresFile + ": target vertex " + std::to_string(*f.targetVertex) +
+                         " is out of range (the target has " + std::to_string(targetToWelded.size()) + " vertices)");
+      point = out.target->positions()[targetToWelded[*f.targetVertex]];
+    }
+    const TargetPoint onTarget = out.target->closest(point);
+    out.problem.features.push_back({out.welded.welding.toWelded[f.vertex], onTarget.point, onTarget.normal});
+  }
+  return out;
+}
+
+Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPositions) {
+  Mesh mesh = prepared.templateMesh;
+  scatterWeldedPositions(prepared.welded.welding, weldedPositions, mesh.positions);
+  mesh.normals = recomputeNormals(prepared.welded.welding, weldedPositions, prepared.welded.triangles);
+  std::vector<float> weldedError(weldedPositions.size());
+  tbb::parallel_for(std::size_t(0), weldedPositions.size(), [&](std::size_t v) {
+    weldedError[v] = prepared.target->closest(weldedPositions[v]).distance;
+  });
+  ScalarAttribute error{"_ERROR", std::vector<float>(mesh.vertexCount())};
+  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) error.values[i] = weldedError[prepared.welded.welding.toWelded[i]];
+  std::erase_if(mesh.scalars, [](const ScalarAttribute& s) { return s.name == "_ERROR"; });
+  mesh.scalars.push_back(std::move(error));
+  return mesh;
+}
+
+}  // namespace sdm

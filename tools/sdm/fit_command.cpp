@@ -1,0 +1,116 @@
+// sdm fit TEMPLATE TARGET -o OUT: fit a template mesh onto a target surface.
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "commands.h"
+#include "core/errors.h"
+#include "fit/cpu_backend.h"
+#include "eval/quality.h"
+#include "io/atomic_file.h"
+#include "io/mesh_io.h"
+#include "pipeline/fit_job.h"
+
+namespace sdm::cli {
+namespace {
+
+struct FitCommandOptions {
+  FitRequest request;
+  std::string output, report, method = "sdm", density = "uniform", placement = "auto";
+};
+
+FitMethod parseMethod(const std::string& text) {
+  if (text == "sdm") return FitMethod::Sdm;
+  if (text == "paper") return FitMethod::Paper;
+  if (text == "som") return FitMethod::Som;
+  throw InputError("--method: unknown method '" + text + "' (sdm, paper or som)");
+}
+
+void refuseInputs(const std::string& output, const FitRequest& request) {
+  for (const std::string& input : {request.templateInput, request.targetInput, request.featuresFile})
+    if (!input.empty()) refuseOverwritingInput(output, input);
+}
+
+}  // namespace
+
+void addFitCommand(CLI::App& app) {
+  auto o = std::make_shared<FitCommandOptions>();
+  FitOptions& f = o->request.options;
+  CLI::App* command = app.add_subcommand("fit", "Fit TEMPLATE onto TARGET keeping the template's connectivity");
+  command->add_option("TEMPLATE", o->request.templateInput, "Template mesh file or primitive (sphere, sphere:L5, humanoid, ...)")->required();
+  command->add_option("TARGET", o->request.targetInput, "Target mesh file, point cloud with normals (.ply) or primitive")->required();
+  command->add_option("-o,--output", o->output, "Fitted mesh (the template's content with new positions)")->required();
+  command->add_option("--report", o->report, "Write a JSON report: inputs, parameters, times, quality");
+  command->add_option("--seed", f.seed, "Random seed (same seed, same result on the same backend)");
+  command->add_option("--method", o->method, "sdm (default, fold-free), paper (as published) or som (plain Kohonen)");
+  command->add_option("--batch", f.batch, "Selections per batch (1 = the paper's sequential order; default automatic)");
+  command->add_option("--threads", f.threads, "Worker threads (default: all cores)");
+  command->add_option("--features", o->request.featuresFile, "Feature constraints (JSON: template vertex -> target vertex or point)");
+  command->add_option("--density", o->density, "Vertex density: uniform or curvature (eq. 19)");
+  command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19)");
+  command->add_option("--target-points", f.targetPoints, "Resample the target with N control points (default: its vertices)");
+  command->add_option("--placement", o->placement, "auto (template encloses target / primitive placed in template) or none");
+  command->add_option("--primitive-scale", o->request.primitiveFraction, "Size of an automatically placed primitive target relative to the template");
+  command->add_option("--eta0", f.eta0, "Selections per learning pass, in units of max(control points, vertices)");
+  command->add_option("--eta1", f.eta1, "Learning restarts after foldovers (paper method)");
+  command->add_option("--finish-sweeps", f.finishSweeps, "Relaxation sweeps of the fold-free finish (default automatic)");
+  command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
+  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy");
+  command->add_flag("--verbose", f.verbose, "More log lines");
+  command->callback([o] {
+    FitRequest& request = o->request;
+    formatFromPath(o->output);
+    if (!canWrite(formatFromPath(o->output))) writeMesh(Mesh{}, o->output);  // throws the read-only message
+    refuseInputs(o->output, request);
+    if (!o->report.empty()) refuseInputs(o->report, request);
+    request.options.method = parseMethod(o->method);
+    if (o->density == "uniform") request.options.density = DensityMode::Uniform;
+    else if (o->density == "curvature") request.options.density = DensityMode::Curvature;
+    else throw InputError("--density: unknown mode '" + o->density + "' (uniform or curvature)");
+    if (o->placement == "auto") request.placement = PlacementMode::Auto;
+    else if (o->placement == "none") request.placement = PlacementMode::None;
+    else throw InputError("--placement: unknown mode '" + o->placement + "' (auto or none)");
+    if (request.options.threads < 0) throw InputError("--threads: must be 0 (all cores) or more");
+
+    const int threads = request.options.threads > 0 ? request.options.threads : int(std::thread::hardware_concurrency());
+    tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(std::max(threads, 1)));
+    const auto started = std::chrono::steady_clock::now();
+    PreparedFit prepared = prepareFit(request);
+    CpuBackend backend(threads);
+    SilentProgress progress;
+    FitOutcome outcome = runFit(prepared.problem, request.options, backend, progress);
+    const Mesh result = fittedMesh(prepared, outcome.positions);
+    writeMesh(result, o->output);
+    const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const auto evalStarted = std::chrono::steady_clock::now();
+    QualityOptions qualityOptions;
+    qualityOptions.seed = request.options.seed;
+    const QualityReport quality = evaluateQuality(outcome.positions, prepared.problem.triangles, *prepared.target,
+                                                  qualityOptions, prepared.problem.rest);
+    const double evalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - evalStarted).count();
+    const double diagonal = std::max(quality.targetDiagonal, 1e-30);
+    std::fprintf(stderr,
+                 "sdm fit: wrote %s (%zu vertices) in %.2f s: %zu flipped faces, %zu self-intersecting pairs, coverage %.2f %%, "
+                 "distance p95 %.3f %% max %.3f %% of the diagonal\n",
+                 o->output.c_str(), result.vertexCount(), fitSeconds, quality.flippedFaces, quality.selfIntersectingPairs,
+                 100.0 * quality.coverage, 100.0 * quality.outputToTarget.p95 / diagonal,
+                 100.0 * quality.outputToTarget.max / diagonal);
+    const double seconds = fitSeconds;
+    if (!o->report.empty()) {
+      nlohmann::json report = outcome.report;
+      report["inputs"] = prepared.inputs;
+      report["output"] = o->output;
+      report["quality"] = quality.toJson();
+      report["quality"]["seconds"] = evalSeconds;
+      report["wall_seconds"] = seconds;
+      AtomicOutputFile file(o->report);
+      file.stream() << report.dump(2) << "\n";
+      file.commit();
+    }
+  });
+}
+
+}  // namespace sdm::cli
