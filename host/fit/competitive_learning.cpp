@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "fit/fit_kernels.h"
-#include "fit/ring_neighbourhood.h"
+#include "geometry/ring_neighbourhood.h"
 
 namespace sdm {
 namespace {

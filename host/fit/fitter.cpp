@@ -184,8 +184,12 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     for (const ResolvedFeature& f : problem.features) finishFeatures.push_back({f.vertex, f.point});
     FinishOptions finishOptions;
     if (options.finishSweeps > 0) finishOptions.sweeps = options.finishSweeps;
-    finishOptions.pullSweeps = options.finishPullSweeps >= 0 ? options.finishPullSweeps : finishOptions.sweeps / 2;
+    if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
     finishOptions.lambda = options.finishLambda;
+    finishOptions.seed = options.seed;
+    finishOptions.sphereSigma = params.sigmaStart;
+    const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
+    finishOptions.selectionWeights = controlWeights;
     FinishResult finished = foldFreeFinish(problem.rest, problem.triangles, topology, state.positions, target,
                                            finishFeatures, finishOptions, progress);
     state.positions = std::move(finished.positions);

@@ -8,6 +8,7 @@
 
 #include "param/star_shape.h"
 #include "param/lifted_relaxation.h"
+#include "param/sphere_learning.h"
 #include "param/sphere_embedding.h"
 
 namespace sdm {
@@ -66,17 +67,13 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
                             std::span<const FinishFeature> features, const FinishOptions& options, ProgressSink& progress) {
   FinishResult result;
   const std::size_t n = rest.size();
+  const ControlPoints& control = target.controlPoints();
   auto started = Clock::now();
-  bool targetRadial = false, templateRadial = false;
+  bool targetRadial = false;
   const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(),
                              sphereMapOf(target.positions(), target.triangles(), targetRadial, progress));
   result.report["target_sphere_map"] = {{"method", targetRadial ? "radial" : "progressive embedding"},
                                         {"seconds", secondsSince(started)}};
-  started = Clock::now();
-  const std::vector<dvec3> own = sphereMapOf(rest, triangles, templateRadial, progress);
-  result.report["template_sphere_map"] = {{"method", templateRadial ? "radial" : "progressive embedding"},
-                                          {"seconds", secondsSince(started)}};
-
   // The learning's correspondences on the target's sphere.
   started = Clock::now();
   std::vector<dvec3> learnedOnSphere(n);
@@ -90,20 +87,48 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     learnedOnSphere[f.vertex] = atlas.toSphere(p.face, glm::dvec3(p.bary));
     boost[f.vertex] = 50.0;
   }
+  const ReferenceShapes reference = referenceShapes(rest, triangles, target.area(), options.areaFactor);
+
+  // A valid start: the template's own sphere map, turned to match the learned correspondences.
+  bool templateRadial = false;
+  const std::vector<dvec3> own = sphereMapOf(rest, triangles, templateRadial, progress);
+  result.report["template_sphere_map"] = {{"method", templateRadial ? "radial" : "progressive embedding"},
+                                          {"seconds", secondsSince(started)}};
   const glm::dmat3 rotation = bestRotation(own, learnedOnSphere);
   LiftedMesh mesh;
   mesh.sphere.resize(n);
   for (std::size_t v = 0; v < n; ++v) mesh.sphere[v] = glm::normalize(rotation * own[v]);
+
+  // The learning again, on the sphere, where every move keeps the faces positive: it carries the
+  // template's vertices to where the target's control points are.
+  started = Clock::now();
+  std::vector<dvec3> pointsOnSphere(control.size());
+  tbb::parallel_for(std::size_t(0), control.size(), [&](std::size_t i) {
+    const TargetPoint p = target.closest(control.positions[i]);
+    pointsOnSphere[i] = atlas.toSphere(p.face, glm::dvec3(p.bary));
+  });
+  std::vector<SphereFeature> sphereFeatures;
+  for (const FinishFeature& f : features) sphereFeatures.push_back({f.vertex, learnedOnSphere[f.vertex]});
+  SphereLearningOptions learning;
+  learning.selections = std::size_t(options.sphereEta * double(n));
+  learning.sigmaStart = options.sphereSigma;
+  learning.seed = options.seed;
+  const SphereLearningResult learned2 = learnOnSphere(topology, triangles, mesh.sphere, pointsOnSphere,
+                                                      options.selectionWeights, sphereFeatures, learning, progress);
+  result.report["sphere_learning"] = {{"selections", learned2.selections}, {"moves", learned2.moves},
+                                      {"shortened", learned2.shortened}, {"refused", learned2.refused},
+                                      {"seconds", learned2.seconds},
+                                      {"inverted_on_sphere", countInvertedOnSphere(mesh.sphere, triangles)}};
   mesh.at.resize(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { mesh.at[v] = atlas.locateAnywhere(mesh.sphere[v]); });
   liftAll(atlas, mesh);
-  result.report["start_inverted_on_sphere"] = countInvertedOnSphere(mesh.sphere, triangles);
 
-  const ReferenceShapes reference = referenceShapes(rest, triangles, target.area(), options.areaFactor);
+  started = Clock::now();
   LiftedRelaxOptions relax;
   relax.sweeps = options.sweeps;
   relax.pullSweeps = options.pullSweeps;
   relax.lambda = options.lambda;
+  relax.pull = options.pull;
   const LiftedRelaxResult relaxed =
       relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh, relax, progress);
   progress.done("relaxing");

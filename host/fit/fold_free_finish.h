@@ -30,8 +30,13 @@ struct FinishFeature {
 };
 
 struct FinishOptions {
-  int sweeps = 60;
-  int pullSweeps = 30;
+  double sphereEta = 10.0;   // selections of the learning on the sphere, per template vertex
+  double sphereSigma = 3.0;  // its starting neighbourhood width (rings)
+  std::uint64_t seed = 1;
+  std::span<const double> selectionWeights;  // per control point (uniform or eq. 19)
+  int sweeps = 20;           // relaxation sweeps on the target afterwards
+  int pullSweeps = 0;        // the pull toward the 3D learning's correspondences fades over these
+  double pull = 1.0;
   double lambda = 1.0;
   std::span<const double> areaFactor;  // per template face (density control), or empty
 };

@@ -5,7 +5,7 @@
 
 #include <mutex>
 
-#include "fit/ring_neighbourhood.h"
+#include "geometry/ring_neighbourhood.h"
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
 

@@ -26,87 +26,117 @@ struct TangentBasis {
   }
 };
 
-class LiftedRelaxer {
+}  // namespace
+
+/// Moves one template vertex on the sphere, measuring its faces on the atlas's surface.
+class LiftedVertexRelaxer {
  public:
-  LiftedRelaxer(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
-                const ReferenceShapes& reference, LiftedMesh& mesh)
-      : atlas_(atlas), topology_(topology), triangles_(triangles), reference_(reference), mesh_(mesh) {}
+  LiftedVertexRelaxer(const SphericalAtlas& atlas, LiftedMesh& mesh) : atlas_(atlas), mesh_(mesh) {}
 
-  void relaxVertex(std::uint32_t v, double lambda, const dvec3* pullTarget, double pullStrength) {
-    const dvec3 y = mesh_.sphere[v];
-    const TangentBasis sphereAxes(y);
-    const dvec3 z = mesh_.surface[v];
-    const TangentBasis surfaceAxes(mesh_.normal[v]);
-    auto sphereChart = [&](const dvec3& p) {
+  template <typename FaceList, typename Reference>
+  void relaxVertex(std::uint32_t v, std::vector<dvec3>& sphere, std::span<const glm::uvec3> triangles,
+                   const FaceList& faces, const Reference& reference, double lambda, double eps,
+                   const dvec3* pullTarget, double pullStrength) {
+    const dvec3 y = sphere[v];
+    const TangentBasis axes(y);
+    auto chart = [&](const dvec3& p) {  // gnomonic: great circles are lines, orientation is kept
       const dvec3 g = p / glm::dot(p, y) - y;
-      return dvec2(glm::dot(g, sphereAxes.t1), glm::dot(g, sphereAxes.t2));
+      return dvec2(glm::dot(g, axes.t1), glm::dot(g, axes.t2));
     };
-    auto surfaceChart = [&](const dvec3& p) { return dvec2(glm::dot(p - z, surfaceAxes.t1), glm::dot(p - z, surfaceAxes.t2)); };
-
-    const auto faces = topology_.faces(v);
     if (faces.size() > 64) return;
-    RingFace energyFaces[64], validityFaces[64];
+    struct Face {
+      RingFace onSphere;     // for orientation and the sphere-side shape term
+      dvec3 corners[3];      // on the target (the moving corner is filled per trial)
+      dvec3 normals[3];      // the target's normals there
+      dmat2 referenceInverse;
+      double area;
+      bool wasClear;
+    };
+    Face ring[64];
     double nearest = std::numeric_limits<double>::infinity(), ringArea = 0.0, spacing = 0.0;
     for (std::size_t i = 0; i < faces.size(); ++i) {
-      const glm::uvec3 t = triangles_[faces[i]];
+      const glm::uvec3 t = triangles[faces[i]];
+      Face& face = ring[i];
       for (int k = 0; k < 3; ++k) {
         if (t[k] == v) {
-          energyFaces[i].corner = validityFaces[i].corner = k;
+          face.onSphere.corner = k;
           continue;
         }
-        if (!(glm::dot(mesh_.sphere[t[k]], y) > 1e-9)) return;  // a ring this wide is left alone
-        validityFaces[i].corners[k] = sphereChart(mesh_.sphere[t[k]]);
-        energyFaces[i].corners[k] = surfaceChart(mesh_.surface[t[k]]);
-        const double d = glm::length(validityFaces[i].corners[k]);
+        if (!(glm::dot(sphere[t[k]], y) > 1e-9)) return;  // a ring this wide is left alone
+        face.onSphere.corners[k] = chart(sphere[t[k]]);
+        face.corners[k] = mesh_.surface[t[k]];
+        face.normals[k] = mesh_.normal[t[k]];
+        const double d = glm::length(face.onSphere.corners[k]);
         nearest = std::min(nearest, d);
         spacing += 0.5 * d;
       }
-      energyFaces[i].referenceInverse = reference_.inverse[faces[i]];
-      energyFaces[i].area = reference_.area[faces[i]];
-      validityFaces[i].referenceInverse = dmat2(1.0);
-      validityFaces[i].area = 1.0;
-      ringArea += reference_.area[faces[i]];
+      reference(faces[i], face.referenceInverse, face.area);
+      ringArea += face.area;
     }
     spacing /= double(faces.size());
+    // The sphere-side shape term: an equilateral reference, weighted at 1 % of the ring's energy,
+    // keeps spherical triangles from going flat so that later moves have room.
+    static const dmat2 equilateralInverse = glm::inverse(dmat2(dvec2(1.0, 0.0), dvec2(0.5, 0.8660254037844386)));
+    const double shapeWeight = 0.01 * ringArea / double(faces.size());
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      ring[i].onSphere.referenceInverse = equilateralInverse;
+      ring[i].onSphere.area = shapeWeight;
+      ring[i].wasClear = clearlyPositiveInChart(ring[i].onSphere, dvec2(0.0));
+    }
+    dvec2 pullPoint(0.0);
+    double pullWeight = 0.0;
+    if (pullTarget && pullStrength > 0.0 && glm::dot(*pullTarget, y) > 1e-6) {
+      pullPoint = chart(*pullTarget);
+      pullWeight = pullStrength * ringArea / std::max(spacing * spacing, 1e-300);
+    }
 
     AtlasPoint last = mesh_.at[v];
-    MappedVertex mapping;
-    const glm::dmat3x2 lift = atlas_.liftJacobian(y, last.face, sphereAxes.t1, sphereAxes.t2);
-    // d(surface chart)/d(delta): project the lift's derivative onto the surface tangent axes.
-    const dvec2 row1 = lift * surfaceAxes.t1, row2 = lift * surfaceAxes.t2;
-    mapping.jacobian = glm::transpose(dmat2(row1, row2));
-    mapping.position = [&](const dvec2& delta) {
-      const dvec3 moved = glm::normalize(y + delta.x * sphereAxes.t1 + delta.y * sphereAxes.t2);
+    auto energy = [&](const dvec2& delta, bool& valid) {
+      valid = true;
+      double total = pullWeight * glm::dot(delta - pullPoint, delta - pullPoint);
+      for (std::size_t i = 0; i < faces.size(); ++i) {
+        const Face& face = ring[i];
+        // A clearly positive face stays so; one that starts nearly flat may only open.
+        if (!clearlyPositiveInChart(face.onSphere, delta) &&
+            (face.wasClear || chartOrientation(face.onSphere, delta) < chartOrientation(face.onSphere, dvec2(0.0)))) {
+          valid = false;
+          return 0.0;
+        }
+        total += shapeEnergy(face.onSphere, delta);
+      }
+      const dvec3 moved = glm::normalize(y + delta.x * axes.t1 + delta.y * axes.t2);
       last = atlas_.locate(moved, last.face);
-      return surfaceChart(atlas_.lift(last));
+      const dvec3 z = atlas_.lift(last), zn = atlas_.liftNormal(last);
+      for (std::size_t i = 0; i < faces.size(); ++i) {
+        const Face& face = ring[i];
+        const int c = face.onSphere.corner;
+        dvec3 n(0.0);
+        for (int k = 0; k < 3; ++k) n += k == c ? zn : face.normals[k];
+        const double length = glm::length(n);
+        const dvec3 a = c == 0 ? z : face.corners[0], b = c == 1 ? z : face.corners[1], d = c == 2 ? z : face.corners[2];
+        total += length > 1e-12 ? targetFrameEnergy(a, b, d, n / length, face.referenceInverse, face.area, lambda, eps)
+                                : ownPlaneEnergy(a, b, d, face.referenceInverse, face.area, lambda);
+      }
+      return total;
     };
-    RingEnergy energy;
-    energy.eps = 0.0;
-    energy.lambda = lambda;
-    energy.keepValid = true;
-    RingPull pull;
-    if (pullTarget && pullStrength > 0.0 && glm::dot(*pullTarget, y) > 1e-6) {
-      pull.target = sphereChart(*pullTarget);
-      pull.weight = pullStrength * ringArea / std::max(spacing * spacing, 1e-300);
-    }
-    const RingMove move = optimizeMappedRing({energyFaces, faces.size()}, {validityFaces, faces.size()}, mapping, energy,
-                                             pull, 0.5 * nearest, 2);
+    const RingMove move = optimizeByDifferences(energy, 1e-3 * nearest, 0.5 * nearest, 2);
     if (!move.moved) return;
-    mesh_.sphere[v] = glm::normalize(y + move.delta.x * sphereAxes.t1 + move.delta.y * sphereAxes.t2);
-    mesh_.at[v] = atlas_.locate(mesh_.sphere[v], mesh_.at[v].face);
+    sphere[v] = glm::normalize(y + move.delta.x * axes.t1 + move.delta.y * axes.t2);
+    update(v, sphere[v], mesh_.at[v].face);
+  }
+
+  /// Locates and lifts vertex v at sphere point y, walking from `hint`.
+  void update(std::uint32_t v, const dvec3& y, std::uint32_t hint) {
+    mesh_.at[v] = atlas_.locate(y, hint);
     mesh_.surface[v] = atlas_.lift(mesh_.at[v]);
     mesh_.normal[v] = atlas_.liftNormal(mesh_.at[v]);
   }
 
  private:
   const SphericalAtlas& atlas_;
-  const MeshTopology& topology_;
-  std::span<const glm::uvec3> triangles_;
-  const ReferenceShapes& reference_;
   LiftedMesh& mesh_;
 };
 
-}  // namespace
 
 void liftAll(const SphericalAtlas& atlas, LiftedMesh& mesh) {
   const std::size_t n = mesh.sphere.size();
@@ -126,11 +156,16 @@ LiftedRelaxResult relaxLifted(const SphericalAtlas& atlas, const MeshTopology& t
                               std::span<const double> pullBoost, LiftedMesh& mesh, const LiftedRelaxOptions& options,
                               ProgressSink& progress) {
   const auto started = std::chrono::steady_clock::now();
-  LiftedRelaxer relaxer(atlas, topology, triangles, reference, mesh);
+  LiftedVertexRelaxer relaxer(atlas, mesh);
+  auto referenceOf = [&](std::uint32_t f, dmat2& inverse, double& area) {
+    inverse = reference.inverse[f];
+    area = reference.area[f];
+  };
   const auto colours = colourVertices(topology);
   LiftedRelaxResult result;
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     const double fade = options.pullSweeps > 0 ? std::max(0.0, 1.0 - double(sweep) / options.pullSweeps) : 0.0;
+    const double eps = std::max(options.epsEnd, options.epsStart * std::pow(0.9, sweep));
     for (const auto& colour : colours)
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, colour.size(), 32), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i < r.end(); ++i) {
@@ -138,7 +173,8 @@ LiftedRelaxResult relaxLifted(const SphericalAtlas& atlas, const MeshTopology& t
           if (!fixed.empty() && fixed[v]) continue;
           const double boost = pullBoost.empty() ? 1.0 : pullBoost[v];
           const double strength = options.pull * (boost > 1.0 ? boost : fade * boost);
-          relaxer.relaxVertex(v, options.lambda, pullTargets.empty() ? nullptr : &pullTargets[v], strength);
+          relaxer.relaxVertex(v, mesh.sphere, triangles, topology.faces(v), referenceOf, options.lambda, eps,
+                              pullTargets.empty() ? nullptr : &pullTargets[v], strength);
         }
       });
     result.sweeps = sweep + 1;
@@ -150,3 +186,4 @@ LiftedRelaxResult relaxLifted(const SphericalAtlas& atlas, const MeshTopology& t
 }
 
 }  // namespace sdm
+

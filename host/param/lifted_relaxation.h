@@ -30,6 +30,7 @@ struct LiftedRelaxOptions {
   double lambda = 1.0;      // area weight
   double pull = 1.0;        // initial pull strength (in units of the ring's energy per spacing^2)
   int pullSweeps = 30;      // the pull fades linearly to 0 over these sweeps
+  double epsStart = 0.01, epsEnd = 1e-4;  // regularization of the target-side energy, shrinking 10 % a sweep
 };
 
 struct LiftedRelaxResult {

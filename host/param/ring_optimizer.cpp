@@ -3,14 +3,17 @@
 #include <glm/geometric.hpp>
 #include <glm/gtx/norm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace sdm {
 namespace {
 
 using glm::dmat2;
 using glm::dvec2;
+using glm::dvec3;
 
 double inner(const dmat2& a, const dmat2& b) {
   return a[0][0] * b[0][0] + a[0][1] * b[0][1] + a[1][0] * b[1][0] + a[1][1] * b[1][1];
@@ -23,6 +26,8 @@ dmat2 cofactor(const dmat2& m) { return dmat2(dvec2(m[1][1], -m[1][0]), dvec2(-m
 struct FaceJacobian {
   dmat2 j, ja, jb;
 };
+
+bool clearlyPositive(const RingFace& face, const dvec2& x) { return clearlyPositiveInChart(face, x); }
 
 FaceJacobian jacobianAt(const RingFace& face, const dvec2& x) {
   dvec2 q[3] = {face.corners[0], face.corners[1], face.corners[2]};
@@ -77,6 +82,26 @@ dvec2 newtonDirection(const dvec2& g, const dmat2& h) {
 
 }  // namespace
 
+double chartOrientation(const RingFace& face, const dvec2& x) {
+  dvec2 q[3] = {face.corners[0], face.corners[1], face.corners[2]};
+  q[face.corner] = x;
+  const dvec2 e1 = q[1] - q[0], e2 = q[2] - q[0];
+  return e1.x * e2.y - e1.y * e2.x;
+}
+
+bool clearlyPositiveInChart(const RingFace& face, const dvec2& x) {
+  dvec2 q[3] = {face.corners[0], face.corners[1], face.corners[2]};
+  q[face.corner] = x;
+  const dvec2 e1 = q[1] - q[0], e2 = q[2] - q[0], e3 = q[2] - q[1];
+  const double longest2 = std::max({glm::length2(e1), glm::length2(e2), glm::length2(e3)});
+  return e1.x * e2.y - e1.y * e2.x > 1e-7 * longest2;
+}
+
+double shapeEnergy(const RingFace& face, const dvec2& x) {
+  const dmat2 j = jacobianAt(face, x).j;
+  return det(j) > 0.0 ? distortionEnergy(j, face.area, RingEnergy{0.0, 0.0, true}) : 0.0;
+}
+
 double regularizedDet(double d, double eps) {
   const double s = std::sqrt(eps * eps + d * d);
   return d >= 0.0 ? 0.5 * (d + s) : 0.5 * eps * eps / (s - d);
@@ -97,7 +122,7 @@ RingMove optimizeRing(std::span<RingFace> faces, dvec2 x0, const RingEnergy& e, 
     valid = true;
     for (const RingFace& face : faces) {
       const FaceJacobian f = jacobianAt(face, at);
-      if (e.keepValid && !(det(f.j) > 0.0)) valid = false;
+      if (e.keepValid && !clearlyPositive(face, at)) valid = false;
       total += distortionEnergy(f.j, face.area, e);
     }
     return total;
@@ -134,55 +159,71 @@ RingMove optimizeRing(std::span<RingFace> faces, dvec2 x0, const RingEnergy& e, 
 
 namespace sdm {
 
-RingMove optimizeMappedRing(std::span<RingFace> energyFaces, std::span<RingFace> validityFaces,
-                            const MappedVertex& mapping, const RingEnergy& e, const RingPull& pull, double maxStep,
-                            int newtonSteps) {
+RingMove optimizeByDifferences(const std::function<double(const dvec2&, bool&)>& energy, double h, double maxStep,
+                               int newtonSteps) {
   RingMove move;
-  dvec2 delta(0.0);
-  dvec2 x = mapping.position(delta);
-  auto valid = [&](const dvec2& d) {
-    for (const RingFace& face : validityFaces)
-      if (!(det(jacobianAt(face, d).j) > 0.0)) return false;
-    return true;
-  };
-  auto energyAt = [&](const dvec2& d, const dvec2& at) {
-    double total = pull.weight * glm::length2(d - pull.target);
-    for (const RingFace& face : energyFaces) total += distortionEnergy(jacobianAt(face, at).j, face.area, e);
-    return total;
+  dvec2 x(0.0);
+  bool valid = true;
+  double value = energy(x, valid);
+  if (!valid || !std::isfinite(value)) return move;
+  auto at = [&](double dx, double dy) {
+    bool ok = true;
+    const double e = energy(x + dvec2(dx, dy), ok);
+    return ok ? e : std::numeric_limits<double>::infinity();
   };
   for (int step = 0; step < newtonSteps; ++step) {
-    double value = 0.0;
-    dvec2 gx(0.0);
-    dmat2 hx(0.0);
-    for (const RingFace& face : energyFaces) accumulate(jacobianAt(face, x), face.area, e, value, gx, hx);
-    // Chain rule through the mapping (linearized at the current delta).
-    const dmat2& a = mapping.jacobian;
-    dvec2 gradient = glm::transpose(a) * gx + 2.0 * pull.weight * (delta - pull.target);
-    dmat2 hessian = glm::transpose(a) * hx * a + dmat2(2.0 * pull.weight, 0.0, 0.0, 2.0 * pull.weight);
-    value += pull.weight * glm::length2(delta - pull.target);
-    if (!std::isfinite(value)) break;
-    const dvec2 direction = newtonDirection(gradient, hessian);
+    const double ex1 = at(h, 0), ex0 = at(-h, 0), ey1 = at(0, h), ey0 = at(0, -h), exy = at(h, h);
+    if (!std::isfinite(ex1 + ex0 + ey1 + ey0 + exy)) break;  // too close to a limit to measure
+    const dvec2 gradient((ex1 - ex0) / (2 * h), (ey1 - ey0) / (2 * h));
+    const double hxx = (ex1 - 2 * value + ex0) / (h * h), hyy = (ey1 - 2 * value + ey0) / (h * h);
+    const double hxy = (exy - ex1 - ey1 + value) / (h * h);
+    const dvec2 direction = newtonDirection(gradient, dmat2(hxx, hxy, hxy, hyy));
     const double length = glm::length(direction);
     if (!(length > 0.0) || !std::isfinite(length)) break;
     double t = length > maxStep ? maxStep / length : 1.0;
     const double slope = glm::dot(gradient, direction);
     bool accepted = false;
-    for (int tries = 0; tries < 24 && !accepted; ++tries, t *= 0.5) {
-      const dvec2 trial = delta + t * direction;
-      if (e.keepValid && !valid(trial)) continue;
-      const dvec2 at = mapping.position(trial);
-      const double energy = energyAt(trial, at);
-      if (std::isfinite(energy) && energy <= value + 1e-4 * t * std::min(slope, 0.0)) {
-        delta = trial;
-        x = at;
+    for (int tries = 0; tries < 20 && !accepted; ++tries, t *= 0.5) {
+      bool ok = true;
+      const dvec2 trial = x + t * direction;
+      const double e = energy(trial, ok);
+      if (ok && std::isfinite(e) && e <= value + 1e-4 * t * std::min(slope, 0.0)) {
+        x = trial;
+        value = e;
         accepted = true;
       }
     }
     if (!accepted) break;
     move.moved = true;
   }
-  move.delta = delta;
+  move.delta = x;
   return move;
+}
+
+double targetFrameEnergy(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& normal, const dmat2& referenceInverse,
+                         double area, double lambda, double eps) {
+  const dvec3 e1 = b - a, e2 = c - a;
+  dvec3 t1 = e1 - glm::dot(e1, normal) * normal;
+  double length = glm::length(t1);
+  if (!(length > 1e-300)) {
+    t1 = glm::cross(normal, std::fabs(normal.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0));
+    length = glm::length(t1);
+  }
+  t1 /= length;
+  const dvec3 t2 = glm::cross(normal, t1);
+  const dmat2 p(dvec2(glm::dot(e1, t1), glm::dot(e1, t2)), dvec2(glm::dot(e2, t1), glm::dot(e2, t2)));
+  return distortionEnergy(p * referenceInverse, area, RingEnergy{eps, lambda, false});
+}
+
+double ownPlaneEnergy(const dvec3& a, const dvec3& b, const dvec3& c, const dmat2& referenceInverse, double area,
+                      double lambda) {
+  const dvec3 e1 = b - a, e2 = c - a;
+  const dvec3 n = glm::cross(e1, e2);
+  const double twice = glm::length(n), l1 = glm::length(e1);
+  if (!(twice > 0.0) || !(l1 > 0.0)) return std::numeric_limits<double>::infinity();
+  const dvec3 u = e1 / l1, w = glm::cross(n / twice, u);
+  const dmat2 p(dvec2(l1, 0.0), dvec2(glm::dot(e2, u), glm::dot(e2, w)));
+  return distortionEnergy(p * referenceInverse, area, RingEnergy{0.0, lambda, false});
 }
 
 }  // namespace sdm

@@ -46,6 +46,14 @@ struct RingMove {
 RingMove optimizeRing(std::span<RingFace> faces, glm::dvec2 x0, const RingEnergy& energy, const RingPull& pull,
                       double maxStep, int newtonSteps);
 
+/// Orientation (twice the signed area) of a ring face with the moving corner at x, and whether it
+/// is positive with a margin relative to the face's size (an orientation rounding could flip is
+/// not trusted).
+double chartOrientation(const RingFace& face, const glm::dvec2& x);
+bool clearlyPositiveInChart(const RingFace& face, const glm::dvec2& x);
+/// The face's shape energy against its reference (conformal part only, a pure barrier).
+double shapeEnergy(const RingFace& face, const glm::dvec2& x);
+
 /// Energy of one face given its Jacobian.
 double distortionEnergy(const glm::dmat2& j, double area, const RingEnergy& energy);
 
@@ -56,20 +64,21 @@ double regularizedDet(double d, double eps);
 
 namespace sdm {
 
-/// A vertex whose free coordinates (delta, in one chart) are not the chart its energy is measured
-/// in: moving it by delta puts it at position(delta) in the energy chart (e.g. a vertex that moves
-/// on the sphere but is measured on the surface the sphere maps to). `jacobian` is d position /
-/// d delta at delta = 0 (for the Newton step); `position` is exact (for the line search).
-struct MappedVertex {
-  glm::dmat2 jacobian{1.0};
-  std::function<glm::dvec2(const glm::dvec2&)> position;
-};
+/// Damped Newton steps over a vertex's two free coordinates when its energy is only available as
+/// a function: `energy(delta, valid)` returns the energy with the vertex moved by delta and sets
+/// `valid` to false where the move is not allowed. Derivatives by central differences of step h.
+RingMove optimizeByDifferences(const std::function<double(const glm::dvec2&, bool&)>& energy, double h, double maxStep,
+                               int newtonSteps);
 
-/// Like optimizeRing, but over delta: the energy of `energyFaces` (moving corner at
-/// position(delta)) plus the pull, while every face of `validityFaces` (moving corner at delta)
-/// must stay positive.
-RingMove optimizeMappedRing(std::span<RingFace> energyFaces, std::span<RingFace> validityFaces,
-                            const MappedVertex& mapping, const RingEnergy& energy, const RingPull& pull, double maxStep,
-                            int newtonSteps);
+/// Distortion energy of a 3D triangle against its reference, seen along `normal` (the target's
+/// normal there): a face turned against the target has a negative determinant, which eps > 0
+/// makes costly but finite, so such faces get repaired.
+double targetFrameEnergy(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& normal,
+                         const glm::dmat2& referenceInverse, double area, double lambda, double eps);
+
+/// Distortion energy of a 3D triangle against its reference, measured in the triangle's own plane
+/// (orientation does not enter: it is kept elsewhere); infinite for a triangle without area.
+double ownPlaneEnergy(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dmat2& referenceInverse,
+                      double area, double lambda);
 
 }  // namespace sdm

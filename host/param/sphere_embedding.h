@@ -20,9 +20,9 @@ namespace sdm {
 
 struct SphereMapOptions {
   int insertionPasses = 2;   // relaxation passes around each returning vertex
-  int levelSweeps = 6;       // sweeps over all vertices each time the mesh has grown by half
+  int levelSweeps = 10;      // sweeps over all vertices each time the mesh has grown by half
   int finalSweeps = 40;      // distortion sweeps over the whole mesh at the end
-  double lambda = 4.0;       // area weight of the distortion energy
+  double lambda = 30.0;      // area weight of the distortion energy: nearly area-preserving
 };
 
 struct SphereMap {

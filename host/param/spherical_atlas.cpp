@@ -1,5 +1,7 @@
 #include "param/spherical_atlas.h"
 
+#include "param/progressive_embedding.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
@@ -11,7 +13,7 @@ namespace {
 
 using glm::dvec3;
 
-double orientation(const dvec3& a, const dvec3& b, const dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
+double orientation(const dvec3& a, const dvec3& b, const dvec3& c) { return sphericalOrientation(a, b, c); }
 
 }  // namespace
 

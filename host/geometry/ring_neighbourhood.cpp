@@ -1,4 +1,4 @@
-#include "fit/ring_neighbourhood.h"
+#include "geometry/ring_neighbourhood.h"
 
 namespace sdm {
 
