@@ -61,6 +61,24 @@ std::vector<double> selectionWeights(const TargetSurface& target, const FitOptio
   return weights;
 }
 
+// Eq. 19's density per target vertex: C / Z + beta, with Z the area-weighted mean curvature.
+std::vector<double> curvatureDensity(const TargetSurface& target, double beta) {
+  const MeshTopology topology(target.positions().size(), target.triangles());
+  const std::vector<float> c = absoluteMeanCurvature(target.positions(), target.triangles(), topology);
+  std::vector<double> area(c.size(), 0.0);
+  for (const glm::uvec3& t : target.triangles()) {
+    const double a = 0.5 * glm::length(glm::cross(glm::dvec3(target.positions()[t.y] - target.positions()[t.x]),
+                                                  glm::dvec3(target.positions()[t.z] - target.positions()[t.x])));
+    for (int k = 0; k < 3; ++k) area[t[k]] += a / 3.0;
+  }
+  double z = 0.0, total = 0.0;
+  for (std::size_t v = 0; v < c.size(); ++v) z += double(c[v]) * area[v], total += area[v];
+  z = z > 0.0 ? z / total : 1.0;
+  std::vector<double> density(c.size());
+  for (std::size_t v = 0; v < c.size(); ++v) density[v] = double(c[v]) / z + beta;
+  return density;
+}
+
 nlohmann::json passJson(const PassStatistics& s) {
   return {{"selections", s.selections}, {"batches", s.batches}, {"without_winner", s.withoutWinner},
           {"vertex_moves", s.vertexMoves}, {"anchored_at_end", s.anchored}, {"seconds", s.seconds}};
@@ -76,7 +94,7 @@ FitParameters resolveParameters(const FitOptions& o, std::size_t templateVertice
   p.sigmaStart = o.sigmaStart.value_or(3.0 * std::sqrt(double(templateVertices) / 2562.0));
   p.sigmaEnd = o.sigmaEnd;
   p.alpha = o.method == FitMethod::Som ? 0.0 : o.alpha;
-  p.eta0 = o.eta0.value_or(o.method == FitMethod::Sdm ? 4.0 : 10.0);
+  p.eta0 = o.eta0.value_or(o.method == FitMethod::Sdm ? 1.0 : 10.0);
   p.eta1 = o.eta1.value_or(o.method == FitMethod::Paper ? 5 : 0);
   p.selectionsPerPass = std::size_t(std::ceil(p.eta0 * double(std::max(controlPoints, templateVertices))));
   p.batch = o.batch;
@@ -190,6 +208,9 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     finishOptions.sphereSigma = params.sigmaStart;
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;
+    std::vector<double> density;
+    if (options.density == DensityMode::Curvature) density = curvatureDensity(target, options.beta);
+    finishOptions.targetDensity = density;
     FinishResult finished = foldFreeFinish(problem.rest, problem.triangles, topology, state.positions, target,
                                            finishFeatures, finishOptions, progress);
     state.positions = std::move(finished.positions);

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "param/star_shape.h"
+#include "fit/surface_untangler.h"
 #include "param/lifted_relaxation.h"
 #include "param/sphere_learning.h"
 #include "param/sphere_embedding.h"
@@ -87,7 +88,22 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     learnedOnSphere[f.vertex] = atlas.toSphere(p.face, glm::dvec3(p.bary));
     boost[f.vertex] = 50.0;
   }
-  const ReferenceShapes reference = referenceShapes(rest, triangles, target.area(), options.areaFactor);
+  // Reference triangles sized by the wanted vertex density where each face now lies on the target
+  // (uniform: all alike; curvature: smaller where the target bends, eq. 19's density).
+  auto referenceFor = [&](const LiftedMesh& at) {
+    if (options.targetDensity.empty()) return referenceShapes(rest, triangles, target.area());
+    std::vector<double> factor(triangles.size());
+    auto densityAt = [&](const AtlasPoint& p) {
+      const glm::uvec3 t = target.triangles()[p.face];
+      return p.bary.x * options.targetDensity[t.x] + p.bary.y * options.targetDensity[t.y] + p.bary.z * options.targetDensity[t.z];
+    };
+    for (std::size_t f = 0; f < triangles.size(); ++f) {
+      const glm::uvec3 t = triangles[f];
+      const double d = (densityAt(at.at[t.x]) + densityAt(at.at[t.y]) + densityAt(at.at[t.z])) / 3.0;
+      factor[f] = 1.0 / std::max(d, 1e-6);
+    }
+    return referenceShapes(rest, triangles, target.area(), factor);
+  };
 
   // A valid start: the template's own sphere map, turned to match the learned correspondences.
   bool templateRadial = false;
@@ -125,25 +141,52 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
 
   started = Clock::now();
   LiftedRelaxOptions relax;
-  relax.sweeps = options.sweeps;
-  relax.pullSweeps = options.pullSweeps;
   relax.lambda = options.lambda;
   relax.pull = options.pull;
-  const LiftedRelaxResult relaxed =
-      relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh, relax, progress);
+  // In rounds, so that the reference sizes follow the faces as they move over the target.
+  constexpr int kRound = 5;
+  LiftedRelaxResult relaxed;
+  ReferenceShapes reference;
+  for (int done = 0; done < options.sweeps; done += kRound) {
+    reference = referenceFor(mesh);
+    relax.sweeps = std::min(kRound, options.sweeps - done);
+    relax.pullSweeps = std::max(0, options.pullSweeps - done);
+    const LiftedRelaxResult round = relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh,
+                                                relax, progress);
+    relaxed.sweeps += round.sweeps;
+    relaxed.seconds += round.seconds;
+    relaxed.invertedOnSphere = round.invertedOnSphere;
+  }
   progress.done("relaxing");
   result.report["relax"] = {{"sweeps", relaxed.sweeps},
                             {"inverted_on_sphere", relaxed.invertedOnSphere},
                             {"seconds", relaxed.seconds}};
 
   result.positions.resize(n);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
-    glm::vec3 p(mesh.surface[v]);
-    // On a primitive, the exact surface (the lift lies on its tessellation).
-    if (target.isExact()) p = target.closest(p).point;
-    result.positions[v] = p;
-  });
-  for (const FinishFeature& f : features) result.positions[f.vertex] = target.closest(f.point).point;
+  std::vector<std::uint32_t> hints(n);
+  for (std::size_t v = 0; v < n; ++v) result.positions[v] = glm::vec3(mesh.surface[v]), hints[v] = mesh.at[v].face;
+  std::vector<std::uint8_t> fixed(n, 0);
+  for (const FinishFeature& f : features) {
+    const TargetPoint p = target.closest(f.point);
+    result.positions[f.vertex] = p.point;
+    hints[f.vertex] = p.face;
+    fixed[f.vertex] = 1;
+  }
+  if (options.surfaceSweeps > 0) {
+    // Last, local repairs on the target itself: the lift is one-to-one, but a face much larger
+    // than the surface's curvature there can still come out as a sliver or facing the wrong way.
+    started = Clock::now();
+    UntangleOptions untangle;
+    untangle.maxSweeps = options.surfaceSweeps;
+    untangle.relaxSweeps = options.surfaceSweeps / 2;
+    const UntangleResult repaired =
+        untangleOnSurface(topology, triangles, target, reference, fixed, result.positions, hints, untangle, progress);
+    result.report["surface"] = {{"sweeps", repaired.sweeps}, {"inverted_before", repaired.invertedBefore},
+                                {"inverted_after", repaired.invertedAfter}, {"seconds", repaired.seconds}};
+  }
+  // On a primitive, the exact surface (the lift lies on its tessellation).
+  if (target.isExact())
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { result.positions[v] = target.closest(result.positions[v]).point; });
   result.report["seconds"] = secondsSince(started);
   return result;
 }

@@ -30,7 +30,7 @@ struct FinishFeature {
 };
 
 struct FinishOptions {
-  double sphereEta = 10.0;   // selections of the learning on the sphere, per template vertex
+  double sphereEta = 4.0;    // selections of the learning on the sphere, per template vertex
   double sphereSigma = 3.0;  // its starting neighbourhood width (rings)
   std::uint64_t seed = 1;
   std::span<const double> selectionWeights;  // per control point (uniform or eq. 19)
@@ -38,7 +38,8 @@ struct FinishOptions {
   int pullSweeps = 0;        // the pull toward the 3D learning's correspondences fades over these
   double pull = 1.0;
   double lambda = 1.0;
-  std::span<const double> areaFactor;  // per template face (density control), or empty
+  int surfaceSweeps = 0;     // local repairs on the target at the end (0: none)
+  std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
 };
 
 struct FinishResult {

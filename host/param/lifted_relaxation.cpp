@@ -48,6 +48,8 @@ class LiftedVertexRelaxer {
       RingFace onSphere;     // for orientation and the sphere-side shape term
       dvec3 corners[3];      // on the target (the moving corner is filled per trial)
       dvec3 normals[3];      // the target's normals there
+      dvec3 spheres[3];      // the corners on the sphere
+      double ratios[3];      // the sphere map's area ratio (target / sphere) under each corner
       dmat2 referenceInverse;
       double area;
       bool wasClear;
@@ -66,6 +68,8 @@ class LiftedVertexRelaxer {
         face.onSphere.corners[k] = chart(sphere[t[k]]);
         face.corners[k] = mesh_.surface[t[k]];
         face.normals[k] = mesh_.normal[t[k]];
+        face.spheres[k] = sphere[t[k]];
+        face.ratios[k] = atlas_.areaRatio(mesh_.at[t[k]].face);
         const double d = glm::length(face.onSphere.corners[k]);
         nearest = std::min(nearest, d);
         spacing += 0.5 * d;
@@ -107,14 +111,20 @@ class LiftedVertexRelaxer {
       const dvec3 moved = glm::normalize(y + delta.x * axes.t1 + delta.y * axes.t2);
       last = atlas_.locate(moved, last.face);
       const dvec3 z = atlas_.lift(last), zn = atlas_.liftNormal(last);
+      const double movedRatio = atlas_.areaRatio(last.face);
       for (std::size_t i = 0; i < faces.size(); ++i) {
         const Face& face = ring[i];
         const int c = face.onSphere.corner;
         dvec3 n(0.0);
-        for (int k = 0; k < 3; ++k) n += k == c ? zn : face.normals[k];
+        double ratio = 0.0;
+        for (int k = 0; k < 3; ++k) n += k == c ? zn : face.normals[k], ratio += k == c ? movedRatio : face.ratios[k];
         const double length = glm::length(n);
         const dvec3 a = c == 0 ? z : face.corners[0], b = c == 1 ? z : face.corners[1], d = c == 2 ? z : face.corners[2];
-        total += length > 1e-12 ? targetFrameEnergy(a, b, d, n / length, face.referenceInverse, face.area, lambda, eps)
+        const dvec3 sa = c == 0 ? moved : face.spheres[0], sb = c == 1 ? moved : face.spheres[1],
+                    sc = c == 2 ? moved : face.spheres[2];
+        // The target area the face covers: its spherical area times the map's local area ratio.
+        const double covered = 0.5 * glm::length(glm::cross(sb - sa, sc - sa)) * ratio / 3.0;
+        total += length > 1e-12 ? liftedFaceEnergy(a, b, d, n / length, face.referenceInverse, face.area, covered, lambda, eps)
                                 : ownPlaneEnergy(a, b, d, face.referenceInverse, face.area, lambda);
       }
       return total;

@@ -117,12 +117,22 @@ RingMove optimizeRing(std::span<RingFace> faces, dvec2 x0, const RingEnergy& e, 
                       int newtonSteps) {
   RingMove move;
   dvec2 x = x0;
+  // A clearly positive face must stay so; one that starts nearly flat may only open (else a
+  // flat face would lock every vertex around it forever).
+  bool wasClear[128];
+  const std::size_t tracked = std::min<std::size_t>(faces.size(), 128);
+  for (std::size_t i = 0; i < tracked; ++i) wasClear[i] = clearlyPositiveInChart(faces[i], x0);
   auto energyAt = [&](const dvec2& at, bool& valid) {
     double total = pull.weight * glm::length2(at - pull.target);
     valid = true;
-    for (const RingFace& face : faces) {
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const RingFace& face = faces[i];
       const FaceJacobian f = jacobianAt(face, at);
-      if (e.keepValid && !clearlyPositive(face, at)) valid = false;
+      if (e.keepValid && !clearlyPositiveInChart(face, at)) {
+        const bool opening = i < tracked && !wasClear[i] && chartOrientation(face, at) > 0.0 &&
+                             chartOrientation(face, at) >= chartOrientation(face, x0);
+        if (!opening) valid = false;
+      }
       total += distortionEnergy(f.j, face.area, e);
     }
     return total;
@@ -213,6 +223,23 @@ double targetFrameEnergy(const dvec3& a, const dvec3& b, const dvec3& c, const d
   const dvec3 t2 = glm::cross(normal, t1);
   const dmat2 p(dvec2(glm::dot(e1, t1), glm::dot(e1, t2)), dvec2(glm::dot(e2, t1), glm::dot(e2, t2)));
   return distortionEnergy(p * referenceInverse, area, RingEnergy{eps, lambda, false});
+}
+
+double liftedFaceEnergy(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& normal, const dmat2& referenceInverse,
+                        double area, double coveredArea, double lambda, double eps) {
+  const dvec3 e1 = b - a, e2 = c - a;
+  dvec3 t1 = e1 - glm::dot(e1, normal) * normal;
+  double length = glm::length(t1);
+  if (!(length > 1e-300)) {
+    t1 = glm::cross(normal, std::fabs(normal.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0));
+    length = glm::length(t1);
+  }
+  t1 /= length;
+  const dvec3 t2 = glm::cross(normal, t1);
+  const dmat2 j = dmat2(dvec2(glm::dot(e1, t1), glm::dot(e1, t2)), dvec2(glm::dot(e2, t1), glm::dot(e2, t2))) * referenceInverse;
+  const double conformal = inner(j, j) / regularizedDet(det(j), eps);
+  const double size = std::max(coveredArea / area, 1e-300);
+  return area * (conformal + lambda * (size * size + 1.0) / size);
 }
 
 double ownPlaneEnergy(const dvec3& a, const dvec3& b, const dvec3& c, const dmat2& referenceInverse, double area,

@@ -76,6 +76,14 @@ RingMove optimizeByDifferences(const std::function<double(const glm::dvec2&, boo
 double targetFrameEnergy(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& normal,
                          const glm::dmat2& referenceInverse, double area, double lambda, double eps);
 
+/// The energy a lifted face has in a fit through a sphere map: its shape (the conformal part,
+/// |J|^2 / chi(det J)) from the chord triangle abc seen along `normal`, but its size from
+/// `coveredArea`, the area of target surface the face really covers (a face spanning the tip of a
+/// thin tail has a short chord yet covers the whole tip). area * (conformal + lambda (s^2+1)/s)
+/// with s = coveredArea / area.
+double liftedFaceEnergy(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& normal,
+                        const glm::dmat2& referenceInverse, double area, double coveredArea, double lambda, double eps);
+
 /// Distortion energy of a 3D triangle against its reference, measured in the triangle's own plane
 /// (orientation does not enter: it is kept elsewhere); infinite for a triangle without area.
 double ownPlaneEnergy(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dmat2& referenceInverse,

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
 
 #include "param/progressive_embedding.h"
 #include "param/ring_optimizer.h"
@@ -37,6 +37,53 @@ struct GnomonicChart {
   dvec3 unmap(const dvec2& g) const { return glm::normalize(x + g.x * t1 + g.y * t2); }
 };
 
+// A face's energy on the sphere, seen in the gnomonic chart at its own centre (valid for any
+// face smaller than a hemisphere): for vertices whose ring is too wide for one chart.
+double faceEnergyOnSphere(const dvec3& a, const dvec3& b, const dvec3& c, const dmat2& referenceInverse, double area,
+                          double lambda, bool& valid) {
+  valid = clearlyPositiveOnSphere(a, b, c);
+  if (!valid) return 0.0;
+  const GnomonicChart chart(glm::normalize(a + b + c));
+  const dvec2 pa = chart.map(a), pb = chart.map(b), pc = chart.map(c);
+  return distortionEnergy(dmat2(pb - pa, pc - pa) * referenceInverse, area, RingEnergy{0.0, lambda, true});
+}
+
+// Moves vertex w when some neighbour is far around the sphere: numerical Newton steps over its
+// tangent offset, each face measured in its own chart. Rare, so the cost does not matter.
+template <typename FacesOf, typename ReferenceOf>
+bool relaxWideVertex(std::uint32_t w, std::vector<dvec3>& sphere, std::span<const glm::uvec3> faces, const FacesOf& facesOf,
+                     const ReferenceOf& referenceFor, double lambda) {
+  const GnomonicChart own(sphere[w]);
+  const dvec3 start = sphere[w];
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::uint32_t f : facesOf(w))
+    for (int k = 0; k < 3; ++k)
+      if (faces[f][k] != w) nearest = std::min(nearest, glm::length(sphere[faces[f][k]] - start));
+  auto energy = [&](const dvec2& delta, bool& valid) {
+    const dvec3 moved = own.unmap(delta);
+    double total = 0.0;
+    valid = true;
+    for (std::uint32_t f : facesOf(w)) {
+      const glm::uvec3 t = faces[f];
+      const dvec3 a = t.x == w ? moved : sphere[t.x], b = t.y == w ? moved : sphere[t.y], c = t.z == w ? moved : sphere[t.z];
+      dmat2 inverse;
+      double area;
+      referenceFor(f, inverse, area);
+      bool ok = true;
+      total += faceEnergyOnSphere(a, b, c, inverse, area, lambda, ok);
+      if (!ok) {
+        valid = false;
+        return 0.0;
+      }
+    }
+    return total;
+  };
+  const RingMove move = optimizeByDifferences(energy, 1e-4 * nearest, 0.5 * nearest, 2);
+  if (!move.moved) return false;
+  sphere[w] = own.unmap(move.delta);
+  return true;
+}
+
 // Moves vertex w by damped Newton steps in its gnomonic chart; every face stays positive.
 template <typename FacesOf, typename ReferenceOf>
 bool relaxVertex(std::uint32_t w, std::vector<dvec3>& sphere, std::span<const glm::uvec3> faces, const FacesOf& facesOf,
@@ -55,7 +102,9 @@ bool relaxVertex(std::uint32_t w, std::vector<dvec3>& sphere, std::span<const gl
         face.corners[k] = dvec2(0.0);
         continue;
       }
-      if (!chart.visible(sphere[t[k]])) return false;  // a ring this wide is left alone
+      if (!(glm::dot(sphere[t[k]], sphere[w]) > 0.2)) {  // a ring this wide has no good common chart
+        return relaxWideVertex(w, sphere, faces, facesOf, referenceFor, lambda);
+      }
       face.corners[k] = chart.map(sphere[t[k]]);
       nearest = std::min(nearest, glm::length(face.corners[k]));
     }
@@ -128,7 +177,7 @@ void relaxOnSphere(std::vector<glm::dvec3>& sphere, std::span<const glm::uvec3> 
     inverse = reference.inverse[f];
     area = reference.area[f];
   };
-  for (int sweep = 0; sweep < sweeps; ++sweep)
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
     for (const auto& colour : colours)
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, colour.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i < r.end(); ++i) {
@@ -138,6 +187,7 @@ void relaxOnSphere(std::vector<glm::dvec3>& sphere, std::span<const glm::uvec3> 
           relaxVertex(v, sphere, triangles, facesOf, referenceFor, lambda, target, pull.weight);
         }
       });
+  }
 }
 
 }  // namespace sdm
