@@ -205,7 +205,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
     finishOptions.lambda = options.finishLambda;
     finishOptions.seed = options.seed;
-    finishOptions.sphereSigma = params.sigmaStart;
+    finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;
     std::vector<double> density;

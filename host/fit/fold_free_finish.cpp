@@ -9,6 +9,7 @@
 #include "param/star_shape.h"
 #include "fit/surface_untangler.h"
 #include "param/lifted_relaxation.h"
+#include "param/progressive_embedding.h"
 #include "param/sphere_learning.h"
 #include "param/sphere_embedding.h"
 
@@ -46,11 +47,11 @@ std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<c
   return embedOnSphere(positions, triangles, options, progress).positions;
 }
 
-// The rotation R maximizing sum w (R a) . b (Kabsch, via SVD).
-glm::dmat3 bestRotation(std::span<const dvec3> a, std::span<const dvec3> b) {
+// The rotation R maximizing sum w_i (R a_i) . b_i (Kabsch, via SVD); w empty means all 1.
+glm::dmat3 bestRotation(std::span<const dvec3> a, std::span<const dvec3> b, std::span<const double> w = {}) {
   Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < a.size(); ++i)
-    h += Eigen::Vector3d(a[i].x, a[i].y, a[i].z) * Eigen::Vector3d(b[i].x, b[i].y, b[i].z).transpose();
+    h += (w.empty() ? 1.0 : w[i]) * Eigen::Vector3d(a[i].x, a[i].y, a[i].z) * Eigen::Vector3d(b[i].x, b[i].y, b[i].z).transpose();
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
@@ -110,7 +111,10 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   const std::vector<dvec3> own = sphereMapOf(rest, triangles, templateRadial, progress);
   result.report["template_sphere_map"] = {{"method", templateRadial ? "radial" : "progressive embedding"},
                                           {"seconds", secondsSince(started)}};
-  const glm::dmat3 rotation = bestRotation(own, learnedOnSphere);
+  // Feature vertices dominate the turn: a consistent set of features is then nearly met at once.
+  std::vector<double> turnWeights(n, 1.0);
+  for (const FinishFeature& f : features) turnWeights[f.vertex] = double(n);
+  const glm::dmat3 rotation = bestRotation(own, learnedOnSphere, turnWeights);
   LiftedMesh mesh;
   mesh.sphere.resize(n);
   for (std::size_t v = 0; v < n; ++v) mesh.sphere[v] = glm::normalize(rotation * own[v]);
@@ -149,6 +153,10 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   ReferenceShapes reference;
   for (int done = 0; done < options.sweeps; done += kRound) {
     reference = referenceFor(mesh);
+    if (done == 0 && !options.targetDensity.empty()) {
+      const auto [lo, hi] = std::minmax_element(reference.area.begin(), reference.area.end());
+      result.report["reference_area_range"] = {*lo, *hi};
+    }
     relax.sweeps = std::min(kRound, options.sweeps - done);
     relax.pullSweeps = std::max(0, options.pullSweeps - done);
     const LiftedRelaxResult round = relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh,
@@ -157,6 +165,37 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     relaxed.seconds += round.seconds;
     relaxed.invertedOnSphere = round.invertedOnSphere;
   }
+  // Feature vertices go exactly onto their points on the sphere, as soon as that keeps their
+  // faces positive; the others relax around them, harder pulled, until all are there.
+  std::vector<std::uint8_t> pinned(n, 0);
+  int featureRounds = 0;
+  for (; featureRounds < 20 && !features.empty(); ++featureRounds) {
+    bool all = true;
+    for (const FinishFeature& f : features) {
+      if (pinned[f.vertex]) continue;
+      const dvec3 before = mesh.sphere[f.vertex];
+      mesh.sphere[f.vertex] = learnedOnSphere[f.vertex];
+      bool positive = true;
+      for (std::uint32_t face : topology.faces(f.vertex)) {
+        const glm::uvec3 t = triangles[face];
+        positive = positive && clearlyPositiveOnSphere(mesh.sphere[t.x], mesh.sphere[t.y], mesh.sphere[t.z]);
+      }
+      if (positive) {
+        pinned[f.vertex] = 1;
+        mesh.at[f.vertex] = atlas.locateAnywhere(mesh.sphere[f.vertex]);
+      } else {
+        mesh.sphere[f.vertex] = before;
+        all = false;
+      }
+    }
+    if (all) break;
+    for (double& b : boost) b = b > 1.0 ? b * 4.0 : b;
+    relax.sweeps = kRound;
+    relax.pullSweeps = 0;
+    relaxLifted(atlas, topology, triangles, reference, pinned, learnedOnSphere, boost, mesh, relax, progress);
+  }
+  liftAll(atlas, mesh);
+  result.report["feature_rounds"] = featureRounds;
   progress.done("relaxing");
   result.report["relax"] = {{"sweeps", relaxed.sweeps},
                             {"inverted_on_sphere", relaxed.invertedOnSphere},
@@ -166,12 +205,16 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   std::vector<std::uint32_t> hints(n);
   for (std::size_t v = 0; v < n; ++v) result.positions[v] = glm::vec3(mesh.surface[v]), hints[v] = mesh.at[v].face;
   std::vector<std::uint8_t> fixed(n, 0);
+  std::size_t forced = 0;
   for (const FinishFeature& f : features) {
-    const TargetPoint p = target.closest(f.point);
-    result.positions[f.vertex] = p.point;
-    hints[f.vertex] = p.face;
     fixed[f.vertex] = 1;
+    if (pinned[f.vertex]) continue;
+    // Constraints come first: a feature that could not be placed without turning a face over
+    // is put on its point anyway (the report counts these).
+    result.positions[f.vertex] = target.closest(f.point).point;
+    ++forced;
   }
+  result.report["features_forced"] = forced;
   if (options.surfaceSweeps > 0) {
     // Last, local repairs on the target itself: the lift is one-to-one, but a face much larger
     // than the surface's curvature there can still come out as a sliver or facing the wrong way.

@@ -71,13 +71,14 @@ inline double sphericalOrientation(const glm::dvec3& a, const glm::dvec3& b, con
 
 namespace sdm {
 
-/// Positive with a margin relative to the triangle's size (an orientation rounding could flip is
-/// not trusted); the same rule as the ring optimizer's.
+/// Positive with a margin relative to the triangle's size: its smallest height is at least 1e-5 of
+/// its longest edge, so rounding the positions to float (the output) cannot turn it over; the same
+/// rule as the ring optimizer's.
 inline bool clearlyPositiveOnSphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 u = b - a, v = c - a, w = c - b;
   const double longest2 = std::max({u.x * u.x + u.y * u.y + u.z * u.z, v.x * v.x + v.y * v.y + v.z * v.z,
                                     w.x * w.x + w.y * w.y + w.z * w.z});
-  return sphericalOrientation(a, b, c) > 1e-7 * longest2;
+  return sphericalOrientation(a, b, c) > 1e-5 * longest2;
 }
 
 }  // namespace sdm

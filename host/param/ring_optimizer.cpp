@@ -94,7 +94,7 @@ bool clearlyPositiveInChart(const RingFace& face, const dvec2& x) {
   q[face.corner] = x;
   const dvec2 e1 = q[1] - q[0], e2 = q[2] - q[0], e3 = q[2] - q[1];
   const double longest2 = std::max({glm::length2(e1), glm::length2(e2), glm::length2(e3)});
-  return e1.x * e2.y - e1.y * e2.x > 1e-7 * longest2;
+  return e1.x * e2.y - e1.y * e2.x > 1e-5 * longest2;
 }
 
 double shapeEnergy(const RingFace& face, const dvec2& x) {

@@ -1,0 +1,34 @@
+#pragma once
+// Running a whole fit from the tests, as `sdm fit` does, on the CPU backend.
+#include <string>
+
+#include "eval/quality.h"
+#include "fit/cpu_backend.h"
+#include "pipeline/fit_job.h"
+
+namespace sdm::test {
+
+struct FitRun {
+  PreparedFit prepared;
+  FitOutcome outcome;
+  QualityReport quality;
+};
+
+inline FitRun runFitJob(const std::string& templateInput, const std::string& targetInput, FitOptions options = {},
+                        const std::string& features = {}) {
+  FitRequest request;
+  request.templateInput = templateInput;
+  request.targetInput = targetInput;
+  request.options = options;
+  request.featuresFile = features;
+  FitRun run{prepareFit(request), {}, {}};
+  CpuBackend backend(2);
+  SilentProgress progress;
+  run.outcome = runFit(run.prepared.problem, request.options, backend, progress);
+  QualityOptions quality;
+  quality.samples = 20000;
+  run.quality = evaluateQuality(run.outcome.positions, run.prepared.problem.triangles, *run.prepared.target, quality);
+  return run;
+}
+
+}  // namespace sdm::test
