@@ -1,6 +1,6 @@
 #pragma once
 // Everything a user can set for a fit, with the paper's defaults (eq. 21) and the readings that
-// work (docs/sdm-method.md part B). Unset values are resolved from the mesh sizes by
+// work (the method notes part B). Unset values are resolved from the mesh sizes by
 // resolveParameters() and recorded in the report as "the parameters actually used".
 #include <glm/vec3.hpp>
 

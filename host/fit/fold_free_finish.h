@@ -1,5 +1,5 @@
 #pragma once
-// sdm's fold-free finish for mesh targets (docs/sdm-method.md part C; docs/fold-free.md).
+// sdm's fold-free finish for mesh targets (the method notes part C; docs/fitting.md).
 //
 // The learning leaves a mesh near the target with folds and webs (part B.6). The finish moves the
 // fit into a domain where fold-freeness can be kept by construction:

@@ -1,5 +1,5 @@
 #pragma once
-// Where the template starts and where a primitive target sits (docs/placement.md).
+// Where the template starts and where a primitive target sits (docs/fitting.md).
 //
 //  - Template around a target (the paper's assumption 2: the initial SDM covers the target): the
 //    template is moved to the target's bounding-box centre and scaled uniformly until, seen from

@@ -1,7 +1,7 @@
 #pragma once
 // sdm's fold-free finish: moves the vertices along the target until every face is positively
 // oriented with respect to the target's outward normal, then keeps relaxing toward well-shaped
-// faces. This is what the paper lacks (docs/sdm-method.md B.6): its restarts freeze the mesh, so
+// faces. This is what the paper lacks (the method notes B.6): its restarts freeze the mesh, so
 // folds never unfold.
 //
 // Each face's map from its reference shape (the template's own triangle, scaled to the target's

@@ -1,4 +1,5 @@
 // sdm fit TEMPLATE TARGET -o OUT: fit a template mesh onto a target surface.
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -106,6 +107,9 @@ void addFitCommand(CLI::App& app) {
       report["quality"] = quality.toJson();
       report["quality"]["seconds"] = evalSeconds;
       report["wall_seconds"] = seconds;
+      rusage usage{};
+      getrusage(RUSAGE_SELF, &usage);
+      report["peak_memory_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
       AtomicOutputFile file(o->report);
       file.stream() << report.dump(2) << "\n";
       file.commit();
