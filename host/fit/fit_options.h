@@ -59,6 +59,7 @@ struct FitOptions {
   int finishSweeps = 0;      // 0 = automatic
   int finishPullSweeps = -1; // -1 = automatic
   double finishLambda = 1.0;
+  double finishSphereEta = -1.0;  // selections of the learning on the sphere per vertex; -1 = automatic
 
   bool verbose = false;
 };

@@ -204,6 +204,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     if (options.finishSweeps > 0) finishOptions.sweeps = options.finishSweeps;
     if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
     finishOptions.lambda = options.finishLambda;
+    if (options.finishSphereEta >= 0.0) finishOptions.sphereEta = options.finishSphereEta;
     finishOptions.seed = options.seed;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));

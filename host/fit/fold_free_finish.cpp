@@ -133,8 +133,12 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   learning.selections = std::size_t(options.sphereEta * double(n));
   learning.sigmaStart = options.sphereSigma;
   learning.seed = options.seed;
-  const SphereLearningResult learned2 = learnOnSphere(topology, triangles, mesh.sphere, pointsOnSphere,
-                                                      options.selectionWeights, sphereFeatures, learning, progress);
+  // Off by default: with a nearly area-preserving target map the turned start is already spread
+  // like the control points, and the learning's own distortions cost more than they bring.
+  const SphereLearningResult learned2 =
+      learning.selections > 0 ? learnOnSphere(topology, triangles, mesh.sphere, pointsOnSphere, options.selectionWeights,
+                                              sphereFeatures, learning, progress)
+                              : SphereLearningResult{};
   result.report["sphere_learning"] = {{"selections", learned2.selections}, {"moves", learned2.moves},
                                       {"shortened", learned2.shortened}, {"refused", learned2.refused},
                                       {"seconds", learned2.seconds},

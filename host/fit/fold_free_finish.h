@@ -30,7 +30,7 @@ struct FinishFeature {
 };
 
 struct FinishOptions {
-  double sphereEta = 4.0;    // selections of the learning on the sphere, per template vertex
+  double sphereEta = 0.0;    // selections of the learning on the sphere, per template vertex (0: none)
   double sphereSigma = 3.0;  // its starting neighbourhood width (rings)
   std::uint64_t seed = 1;
   std::span<const double> selectionWeights;  // per control point (uniform or eq. 19)

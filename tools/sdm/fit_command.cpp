@@ -60,6 +60,7 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--finish-sweeps", f.finishSweeps, "Relaxation sweeps of the fold-free finish (default automatic)");
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
   command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy");
+  command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere");
   command->add_flag("--verbose", f.verbose, "More log lines");
   command->callback([o] {
     FitRequest& request = o->request;
