@@ -204,7 +204,10 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     if (options.finishSweeps > 0) finishOptions.sweeps = options.finishSweeps;
     if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
     finishOptions.lambda = options.finishLambda;
-    if (options.finishSphereEta >= 0.0) finishOptions.sphereEta = options.finishSphereEta;
+    // The second learning is what carries a non-uniform density onto the target; with uniform
+    // density it is off (docs/fitting.md, step 3).
+    finishOptions.sphereEta = options.finishSphereEta >= 0.0 ? options.finishSphereEta
+                                                             : (options.density == DensityMode::Curvature ? 4.0 : 0.0);
     finishOptions.seed = options.seed;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
