@@ -1,6 +1,7 @@
 #include "param/progressive_embedding.h"
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -70,8 +71,12 @@ class Embedder {
       undo(c);
       inserted.push_back(c.removed);
       if (inserted.size() >= lastRelaxed + lastRelaxed / 2 && inserted.size() >= 32) {
+        const auto colours = colourLevel(inserted);
         for (int sweep = 0; sweep < options_.levelSweeps; ++sweep)
-          for (std::uint32_t w : inserted) relaxer_.relax(w, level_);
+          for (const auto& colour : colours)
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, colour.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+              for (std::size_t k = r.begin(); k < r.end(); ++k) relaxer_.relax(colour[k], level_);
+            });
         lastRelaxed = inserted.size();
       }
       if ((pm.collapses.size() - i) % 1024 == 0)
@@ -81,6 +86,26 @@ class Embedder {
   }
 
  private:
+  // Greedy colouring of the current level: vertices of one colour share no face, so they can be
+  // relaxed in parallel without reading each other (and the result does not depend on threads).
+  std::vector<std::vector<std::uint32_t>> colourLevel(const std::vector<std::uint32_t>& vertices) {
+    colour_.assign(sphere_.size(), -1);
+    std::vector<std::vector<std::uint32_t>> classes;
+    std::vector<char> used;
+    for (std::uint32_t v : vertices) {
+      used.assign(classes.size() + 1, 0);
+      for (std::uint32_t f : vertexFaces_[v])
+        for (int k = 0; k < 3; ++k)
+          if (const int c = colour_[faces_[f][k]]; c >= 0) used[std::size_t(c)] = 1;
+      std::size_t c = 0;
+      while (used[c]) ++c;
+      if (c == classes.size()) classes.emplace_back();
+      colour_[v] = int(c);
+      classes[c].push_back(v);
+    }
+    return classes;
+  }
+
   double restArea(std::uint32_t f) const {
     const glm::uvec3 t = faces_[f];
     return 0.5 * glm::length(glm::cross(dvec3(rest_[t.y] - rest_[t.x]), dvec3(rest_[t.z] - rest_[t.x])));
@@ -179,6 +204,7 @@ class Embedder {
   std::vector<std::vector<std::uint32_t>> vertexFaces_;
   double levelArea_ = 0.0;
   EmbeddingLevel level_;
+  std::vector<int> colour_;
 };
 
 }  // namespace

@@ -38,7 +38,8 @@ class VertexRelaxer {
   virtual ~VertexRelaxer() = default;
   /// Vertex v has just been placed on the sphere beside `parent` (or is a base vertex: parent = v).
   virtual void placed(std::uint32_t v, std::uint32_t parent, const EmbeddingLevel& level) = 0;
-  /// Moves v to lower its faces' energy, keeping every face positive on the sphere.
+  /// Moves v to lower its faces' energy, keeping every face positive on the sphere. Called in
+  /// parallel for vertices that share no face.
   virtual void relax(std::uint32_t v, const EmbeddingLevel& level) = 0;
 };
 
