@@ -1,6 +1,7 @@
 #include "render/image.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -38,7 +39,18 @@ glm::vec3 Image::get(int x, int y) const {
 void Image::paste(const Image& other, int x0, int y0) {
   for (int y = 0; y < other.height; ++y)
     for (int x = 0; x < other.width; ++x)
-      if (x0 + x >= 0 && x0 + x < width && y0 + y >= 0 && y0 + y < height) set(x0 + x, y0 + y, other.get(x, y));
+      if (contains(x0 + x, y0 + y)) set(x0 + x, y0 + y, other.get(x, y));
+}
+
+void Image::fill(int x0, int y0, int w, int h, glm::vec3 colour) {
+  for (int y = std::max(y0, 0); y < std::min(y0 + h, height); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x0 + w, width); ++x) set(x, y, colour);
+}
+
+void requirePngPath(const std::filesystem::path& path, const std::string& option) {
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".png") throw InputError(option + " " + path.string() + ": pictures are written as PNG; name the file .png");
 }
 
 void writePng(const Image& image, const std::filesystem::path& path) {

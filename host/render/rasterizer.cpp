@@ -6,10 +6,12 @@
 #include <cmath>
 #include <limits>
 
+#include "render/palette.h"
+
 namespace sdm {
 namespace {
 
-const glm::vec3 kBackground(1.0f), kGrey(0.78f), kRed(0.9f, 0.1f, 0.08f), kGhost(0.35f, 0.55f, 0.95f);
+using palette::kBackground, palette::kGrey, palette::kRed, palette::kGhost;
 
 struct Camera {
   glm::vec3 right, up, forward, centre;
@@ -31,7 +33,18 @@ Camera cameraFor(const View& view, const Framing& framing, int size) {
   return c;
 }
 
-// Rasterizes every triangle, calling shade(face, bary, depth, x, y) where it is the nearest so far.
+// Twice the signed area of (a, b, p). Evaluated from the lexicographically smaller endpoint, so
+// that the two triangles sharing an edge get exactly opposite values: no pixel centre on a shared
+// edge falls through both (a face behind would show through as a red speck).
+float edgeFunction(const glm::vec3& a, const glm::vec3& b, float px, float py) {
+  const bool swapped = b.x < a.x || (b.x == a.x && b.y < a.y);
+  const glm::vec3& p = swapped ? b : a;
+  const glm::vec3& q = swapped ? a : b;
+  const float e = (q.x - p.x) * (py - p.y) - (q.y - p.y) * (px - p.x);
+  return swapped ? -e : e;
+}
+
+// Rasterizes every triangle, calling shade(face, bary, x, y) where it is the nearest so far.
 template <typename Shade>
 void rasterize(const RenderMesh& mesh, const Camera& camera, int size, std::vector<float>& depth, Shade shade) {
   std::vector<glm::vec3> screen(mesh.positions.size());
@@ -41,6 +54,7 @@ void rasterize(const RenderMesh& mesh, const Camera& camera, int size, std::vect
     const glm::vec3 a = screen[t.x], b = screen[t.y], c = screen[t.z];
     const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if (area == 0.0f || !std::isfinite(area)) continue;
+    const float orientation = area > 0.0f ? 1.0f : -1.0f;  // back faces wind the other way
     const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}))));
     const int x1 = std::min(size - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
     const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}))));
@@ -48,35 +62,53 @@ void rasterize(const RenderMesh& mesh, const Camera& camera, int size, std::vect
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const float px = float(x) + 0.5f, py = float(y) + 0.5f;
-        const float w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area;
-        const float w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
-        const float w2 = 1.0f - w0 - w1;
-        if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
-        const float z = w0 * a.z + w1 * b.z + w2 * c.z;
+        const float e0 = orientation * edgeFunction(b, c, px, py);
+        const float e1 = orientation * edgeFunction(c, a, px, py);
+        const float e2 = orientation * edgeFunction(a, b, px, py);
+        if (e0 < 0.0f || e1 < 0.0f || e2 < 0.0f) continue;
+        const float sum = e0 + e1 + e2;
+        if (!(sum > 0.0f)) continue;
+        const glm::vec3 w(e0 / sum, e1 / sum, e2 / sum);
+        const float z = w.x * a.z + w.y * b.z + w.z * c.z;
         float& stored = depth[std::size_t(y) * size + x];
         if (z >= stored) continue;
         stored = z;
-        shade(f, glm::vec3(w0, w1, w2), x, y);
+        shade(f, w, x, y);
       }
   }
 }
 
 }  // namespace
 
-std::vector<View> standardViews(int count) {
-  const std::vector<View> all = {
-      {"front", {0, 0, -1}, {0, 1, 0}},  {"side", {-1, 0, 0}, {0, 1, 0}}, {"top", {0, -1, 0}, {0, 0, -1}},
-      {"three-quarter", glm::normalize(glm::vec3(-1, -0.6f, -1)), {0, 1, 0}}, {"back", {0, 0, 1}, {0, 1, 0}},
-      {"bottom", {0, 1, 0}, {0, 0, 1}}};
-  return {all.begin(), all.begin() + std::clamp(count, 1, int(all.size()))};
+std::vector<View> standardViews(int count, UpAxis up) {
+  // Written for z up (sdm's primitives); other axes are a rotation of the same set. Front looks
+  // along +y, so x runs to the right as in the primitives' own descriptions.
+  const std::vector<View> zUp = {
+      {"front", {0, 1, 0}, {0, 0, 1}},   {"side", {-1, 0, 0}, {0, 0, 1}},
+      {"top", {0, 0, -1}, {0, 1, 0}},    {"three-quarter", glm::normalize(glm::vec3(-1, 1, -0.6f)), {0, 0, 1}},
+      {"back", {0, -1, 0}, {0, 0, 1}},   {"bottom", {0, 0, 1}, {0, -1, 0}}};
+  const auto rotate = [up](glm::vec3 v) {
+    if (up == UpAxis::Y) return glm::vec3(v.x, v.z, -v.y);  // z -> y, y -> -z
+    if (up == UpAxis::X) return glm::vec3(v.z, v.x, v.y);   // z -> x, x -> y, y -> z
+    return v;
+  };
+  std::vector<View> views;
+  for (int i = 0; i < std::clamp(count, 1, int(zUp.size())); ++i)
+    views.push_back({zUp[i].name, rotate(zUp[i].direction), rotate(zUp[i].up)});
+  return views;
 }
 
 Framing frameAll(std::span<const glm::vec3> positions) {
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
   for (const glm::vec3& p : positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   Framing framing;
+  if (positions.empty()) return framing;
   framing.centre = 0.5f * (lo + hi);
-  framing.radius = 0.5f * glm::length(hi - lo);
+  // The farthest point from the box centre: every view sees all of it, and a round shape fills
+  // the picture (half the box diagonal would leave a sphere at 58 % of the width).
+  float farthest = 0.0f;
+  for (const glm::vec3& p : positions) farthest = std::max(farthest, glm::length(p - framing.centre));
+  framing.radius = farthest > 0.0f ? farthest : 1.0f;
   return framing;
 }
 
@@ -87,17 +119,20 @@ Image renderView(const RenderMesh& mesh, const View& view, const Framing& framin
   std::vector<float> depth(std::size_t(size) * size, std::numeric_limits<float>::infinity());
   rasterize(mesh, camera, size, depth, [&](std::uint32_t f, const glm::vec3& w, int x, int y) {
     const glm::uvec3 t = mesh.triangles[f];
-    const glm::vec3 n = glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]));
+    const glm::vec3 n = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+    const float length = glm::length(n);
     const bool back = glm::dot(n, camera.forward) > 0.0f;
     glm::vec3 base = kGrey;
     if (!mesh.vertexColours.empty())
       base = w.x * mesh.vertexColours[t.x] + w.y * mesh.vertexColours[t.y] + w.z * mesh.vertexColours[t.z];
-    if (back || (!mesh.redFaces.empty() && mesh.redFaces[f])) base = kRed;
-    const float lambert = std::fabs(glm::dot(n, light));
-    image.set(x, y, base * (0.35f + 0.65f * lambert));
+    if ((back && mesh.backFacesRed) || (!mesh.redFaces.empty() && mesh.redFaces[f])) base = kRed;
+    const float lambert = length > 0.0f ? std::fabs(glm::dot(n / length, light)) : 1.0f;
+    image.set(x, y, base * (1.0f - mesh.shading + mesh.shading * lambert));
   });
   if (ghost && !ghost->triangles.empty()) {
-    // The ghost is blended over whatever it hides or covers: faint, never hiding the fit.
+    // The ghost is blended over whatever it hides or covers: faint, never hiding the fit. Within
+    // `coincident` of the mesh it is left out, or a fit lying on its target would be speckled.
+    const float coincident = 0.01f * framing.radius;
     std::vector<float> ghostDepth(std::size_t(size) * size, std::numeric_limits<float>::infinity());
     std::vector<std::uint8_t> covered(std::size_t(size) * size, 0);
     rasterize(*ghost, camera, size, ghostDepth, [&](std::uint32_t, const glm::vec3&, int x, int y) {
@@ -107,8 +142,11 @@ Image renderView(const RenderMesh& mesh, const View& view, const Framing& framin
       for (int x = 0; x < size; ++x) {
         const std::size_t i = std::size_t(y) * size + x;
         if (!covered[i]) continue;
-        const float opacity = ghostDepth[i] < depth[i] ? 0.25f : 0.12f;
-        image.set(x, y, (1.0f - opacity) * image.get(x, y) + opacity * kGhost);
+        float opacity = 0.0f;
+        if (!std::isfinite(depth[i])) opacity = 0.25f;
+        else if (ghostDepth[i] < depth[i] - coincident) opacity = 0.3f;
+        else if (ghostDepth[i] > depth[i] + coincident) opacity = 0.12f;
+        if (opacity > 0.0f) image.set(x, y, (1.0f - opacity) * image.get(x, y) + opacity * kGhost);
       }
   }
   return image;

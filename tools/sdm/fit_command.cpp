@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "commands.h"
+#include "fit_preview.h"
+#include "progress_sinks.h"
 #include "core/errors.h"
 #include "fit/cpu_backend.h"
 #include "eval/quality.h"
@@ -21,6 +23,7 @@ namespace {
 struct FitCommandOptions {
   FitRequest request;
   std::string output, report, method = "sdm", density = "uniform", placement = "auto";
+  std::string preview, progress = "auto";
 };
 
 FitMethod parseMethod(const std::string& text) {
@@ -61,6 +64,8 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
   command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy");
   command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere");
+  command->add_option("--preview", o->preview, "Write a PNG: the template as placed | the fit | the fit coloured by error");
+  command->add_option("--progress", o->progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
   command->add_flag("--verbose", f.verbose, "More log lines");
   command->callback([o] {
     FitRequest& request = o->request;
@@ -68,6 +73,8 @@ void addFitCommand(CLI::App& app) {
     if (!canWrite(formatFromPath(o->output))) writeMesh(Mesh{}, o->output);  // throws the read-only message
     refuseInputs(o->output, request);
     if (!o->report.empty()) refuseInputs(o->report, request);
+    if (!o->preview.empty()) checkPreviewPath(o->preview), refuseInputs(o->preview, request);
+    const std::unique_ptr<ProgressSink> progress = makeProgressSink(o->progress);
     request.options.method = parseMethod(o->method);
     if (o->density == "uniform") request.options.density = DensityMode::Uniform;
     else if (o->density == "curvature") request.options.density = DensityMode::Curvature;
@@ -82,8 +89,7 @@ void addFitCommand(CLI::App& app) {
     const auto started = std::chrono::steady_clock::now();
     PreparedFit prepared = prepareFit(request);
     CpuBackend backend(threads);
-    SilentProgress progress;
-    FitOutcome outcome = runFit(prepared.problem, request.options, backend, progress);
+    FitOutcome outcome = runFit(prepared.problem, request.options, backend, *progress);
     const Mesh result = fittedMesh(prepared, outcome.positions);
     writeMesh(result, o->output);
     const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -115,6 +121,7 @@ void addFitCommand(CLI::App& app) {
       file.stream() << report.dump(2) << "\n";
       file.commit();
     }
+    if (!o->preview.empty()) writeFitPreview(prepared, outcome.positions, o->preview);
   });
 }
 

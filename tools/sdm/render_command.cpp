@@ -1,44 +1,205 @@
-// sdm render MESH [--target T] -o OUT.png: pictures of a mesh from standard views.
+// sdm render MESH [--target T] -o OUT.png [--views N] [--size PX] [--color shaded|error|labels|flips]:
+// pictures of a mesh (usually a fit) from standard views, coloured to show what is wrong with it.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "core/errors.h"
+#include "eval/quality.h"
+#include "fit/foldover.h"
+#include "fit/target_surface.h"
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
+#include "mesh/mesh_report.h"
 #include "mesh/weld.h"
-#include "render/rasterizer.h"
+#include "primitives/primitives.h"
+#include "render/colour_map.h"
+#include "render/error_colouring.h"
+#include "render/figure.h"
+#include "render/legend.h"
+#include "render/palette.h"
+#include "render/renderer.h"
 
 namespace sdm::cli {
+namespace {
+
+// What counts as an anchor in the labels picture: a vertex this close to the target, as a
+// fraction of the target's diagonal (the fitter's anchors sit on the surface; 0.2 % leaves room
+// for a mesh written with float text).
+constexpr float kAnchorFraction = 0.002f;
+
+enum class Colouring { Shaded, Error, Labels, Flips };
+
+struct RenderOptions {
+  std::string mesh, target, output, color = "shaded", up = "auto";
+  int views = 4, size = 512;
+  float errorMax = 0.0f;
+};
+
+Colouring parseColouring(const std::string& text) {
+  if (text == "shaded") return Colouring::Shaded;
+  if (text == "error") return Colouring::Error;
+  if (text == "labels") return Colouring::Labels;
+  if (text == "flips") return Colouring::Flips;
+  throw InputError("--color: unknown colouring '" + text + "' (shaded, error, labels or flips)");
+}
+
+bool isPrimitiveInput(const std::string& input) { return looksLikePrimitiveSpec(input) && !std::filesystem::exists(input); }
+
+// auto: sdm's primitives stand along z; mesh files mostly along y (glTF's convention, and that of
+// the CGAL data set and most scans). The target decides when there is one: a fit lives in its
+// target's frame.
+UpAxis parseUp(const std::string& text, const RenderOptions& o) {
+  if (text == "auto") return isPrimitiveInput(o.target.empty() ? o.mesh : o.target) ? UpAxis::Z : UpAxis::Y;
+  if (text == "x") return UpAxis::X;
+  if (text == "y") return UpAxis::Y;
+  if (text == "z") return UpAxis::Z;
+  throw InputError("--up: unknown axis '" + text + "' (auto, x, y or z)");
+}
+
+// The mesh to draw: a primitive, or any readable mesh with faces and finite coordinates (a broken
+// fit is exactly what this command is for, so its topology is not checked).
+Mesh readSubject(const std::string& input) {
+  if (isPrimitiveInput(input)) return makePrimitive(parsePrimitiveSpec(input));
+  Mesh mesh = readMesh(input);
+  const MeshReport report = inspectMesh(mesh);
+  if (report.faces == 0) throw InputError(input + ": no faces to draw (the mesh has " + std::to_string(report.vertices) + " vertices)");
+  if (report.nonFiniteCoordinates > 0) throw InputError(firstProblemLine(report, input));
+  return mesh;
+}
+
+struct LoadedTarget {
+  Mesh mesh;  // drawn as the ghost (no triangles for a point cloud)
+  std::unique_ptr<TargetSurface> surface;  // only when a colouring measures against it
+};
+
+// A primitive spec, a point cloud with normals, or a mesh file, as `sdm fit` and `sdm eval` take
+// them. Only a target that is measured against must be fit-able; a ghost may be any mesh.
+LoadedTarget loadTarget(const std::string& input, bool measured) {
+  LoadedTarget target;
+  if (isPrimitiveInput(input)) {
+    const PrimitiveSpec spec = parsePrimitiveSpec(input);
+    target.mesh = makePrimitive(spec);
+    if (measured) {
+      const WeldedMesh welded = weld(target.mesh);
+      target.surface = std::make_unique<TargetSurface>(welded.positions, welded.triangles, makeAnalyticSurface(spec));
+    }
+    return target;
+  }
+  target.mesh = readMesh(input);
+  const Mesh& mesh = target.mesh;
+  const MeshReport report = inspectMesh(mesh);
+  if (report.nonFiniteCoordinates > 0) throw InputError(firstProblemLine(report, input));
+  if (!measured) return target;
+  if (mesh.triangles.empty()) {
+    if (mesh.normals.size() != mesh.vertexCount() || mesh.vertexCount() < 4)
+      throw InputError(input + ": a point-cloud target needs at least 4 points, each with a normal (nx ny nz)");
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+      const glm::vec3 n = mesh.normals[i];
+      if (!std::isfinite(n.x + n.y + n.z) || (n.x == 0 && n.y == 0 && n.z == 0))
+        throw InputError(input + ": point " + std::to_string(i) + " has no usable normal");
+    }
+    target.surface = std::make_unique<TargetSurface>(mesh.positions, mesh.normals);
+    return target;
+  }
+  if (!report.fittable()) throw InputError(firstProblemLine(report, input));
+  const WeldedMesh welded = weld(mesh);
+  target.surface = std::make_unique<TargetSurface>(welded.positions, welded.triangles);
+  return target;
+}
+
+std::string countOf(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
+
+void run(const RenderOptions& o) {
+  const Colouring colouring = parseColouring(o.color);
+  const UpAxis up = parseUp(o.up, o);
+  if (o.size < 16 || o.size > 8192) throw InputError("--size: must be between 16 and 8192 pixels");
+  if (o.views < 1 || o.views > 6) throw InputError("--views: must be between 1 and 6 (front, side, top, three-quarter, back, bottom)");
+  if (!(o.errorMax >= 0.0f) || !std::isfinite(o.errorMax)) throw InputError("--error-max: must be a positive distance");
+  const int columns = columnsFor(o.views), rows = (o.views + columns - 1) / columns;
+  if (double(columns) * o.size * rows * o.size > double(1 << 27))
+    throw InputError("--size: " + std::to_string(o.views) + " views of " + std::to_string(o.size) + " pixels would make a " +
+                     std::to_string(columns * o.size) + "x" + std::to_string(rows * o.size) +
+                     " picture; at most 134 million pixels");
+  const bool measured = colouring != Colouring::Shaded;
+  if (measured && o.target.empty())
+    throw InputError("--color " + o.color + ": needs --target (the surface the mesh is measured against)");
+  requirePngPath(o.output, "-o");
+  refuseOverwritingInput(o.output, o.mesh);
+  if (!o.target.empty()) refuseOverwritingInput(o.output, o.target);
+
+  const Mesh mesh = readSubject(o.mesh);
+  std::optional<LoadedTarget> target;
+  if (!o.target.empty()) target = loadTarget(o.target, measured);
+
+  RenderMesh subject{mesh.positions, mesh.triangles};
+  std::vector<glm::vec3> colours;
+  std::vector<std::uint8_t> flipped;
+  std::optional<Image> legend;
+  const int width = columns * o.size, textScale = textScaleFor(o.size);
+  std::optional<ErrorColouring> error;
+  if (colouring == Colouring::Error) {
+    // Measured inside the faces too: a web between two limbs has its corners on the target.
+    const TargetSurface& surface = *target->surface;
+    error = colourByError(mesh.positions, mesh.triangles,
+                          [&](std::span<const glm::vec3> points) { return vertexDistances(points, surface); }, o.errorMax);
+    subject = error->renderMesh();
+    legend = colourBarLegend(width, textScale, error->scale, errorLegendTitle(error->largest, surface.diagonal()));
+  } else if (colouring == Colouring::Labels) {
+    const std::vector<float> distances = vertexDistances(mesh.positions, *target->surface);
+    std::size_t anchors = 0;
+    colours = labelColours(distances, kAnchorFraction * target->surface->diagonal(), &anchors);
+    subject.vertexColours = colours;
+    subject.shading = 0.3f;
+    legend = swatchLegend(width, textScale,
+                          {{palette::kAnchor, countOf(anchors, "anchor")}, {palette::kFree, countOf(distances.size() - anchors, "free")}},
+                          "vertices within 0.2% of the target diagonal are anchors");
+  } else if (colouring == Colouring::Flips) {
+    const std::vector<std::uint32_t> list = flippedFaces(mesh.triangles, mesh.positions, *target->surface);
+    flipped.assign(mesh.triangles.size(), 0);
+    for (std::uint32_t f : list) flipped[f] = 1;
+    subject.redFaces = flipped;
+    subject.backFacesRed = false;  // red means flipped against the target here, nothing else
+    legend = swatchLegend(width, textScale,
+                          {{palette::kRed, countOf(list.size(), "flipped")},
+                           {palette::kGrey, countOf(mesh.triangles.size() - list.size(), "not flipped")}},
+                          "faces whose normal points against the target's");
+  }
+
+  RenderMesh ghost{};
+  std::vector<glm::vec3> everything(mesh.positions.begin(), mesh.positions.end());
+  if (target) {
+    ghost = {target->mesh.positions, target->mesh.triangles};
+    everything.insert(everything.end(), target->mesh.positions.begin(), target->mesh.positions.end());
+  }
+  const RenderScene scene{subject, target && !ghost.triangles.empty() ? &ghost : nullptr, frameAll(everything)};
+  std::unique_ptr<Renderer> renderer = makeRenderer();
+  const Image image = renderFigure(*renderer, scene, standardViews(o.views, up), o.size, legend ? &*legend : nullptr);
+  writePng(image, o.output);
+  std::cerr << "sdm render: wrote " << o.output << " (" << image.width << "x" << image.height << ", " << renderer->name()
+            << " renderer)\n";
+}
+
+}  // namespace
 
 void addRenderCommand(CLI::App& app) {
-  struct Options {
-    std::string mesh, target, output;
-    int views = 4, size = 512;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("render", "Render a mesh (and a faint target) from standard views into a PNG");
-  command->add_option("MESH", o->mesh, "Mesh file")->required();
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* command = app.add_subcommand("render", "Draw a mesh from standard views into a PNG (back-facing and flipped faces red)");
+  command->add_option("MESH", o->mesh, "Mesh file or primitive")->required();
   command->add_option("-o,--output", o->output, "PNG file")->required();
-  command->add_option("--target", o->target, "Target mesh drawn as a ghost");
-  command->add_option("--views", o->views, "Number of views (front, side, top, three-quarter, back, bottom)");
-  command->add_option("--size", o->size, "Pixels per view");
-  command->callback([o] {
-    if (o->size < 16 || o->size > 8192) throw InputError("--size: must be between 16 and 8192 pixels");
-    refuseOverwritingInput(o->output, o->mesh);
-    const Mesh mesh = readMesh(o->mesh);
-    RenderMesh subject{mesh.positions, mesh.triangles, {}, {}};
-    Mesh targetMesh;
-    RenderMesh ghost{};
-    if (!o->target.empty()) {
-      targetMesh = readMesh(o->target);
-      ghost = {targetMesh.positions, targetMesh.triangles, {}, {}};
-    }
-    std::vector<glm::vec3> all(mesh.positions.begin(), mesh.positions.end());
-    all.insert(all.end(), targetMesh.positions.begin(), targetMesh.positions.end());
-    const Image image = renderViews(subject, standardViews(o->views), frameAll(all), o->size, o->target.empty() ? nullptr : &ghost);
-    writePng(image, o->output);
-    std::cerr << "sdm render: wrote " << o->output << " (" << image.width << "x" << image.height << ")\n";
-  });
+  command->add_option("--target", o->target, "Target (mesh file, point cloud or primitive): drawn as a faint ghost, measured by --color");
+  command->add_option("--views", o->views, "Number of views, 1 to 6: front, side, top, three-quarter, back, bottom (default 4)");
+  command->add_option("--size", o->size, "Pixels per view (default 512)");
+  command->add_option("--color", o->color,
+                      "shaded (default), error (distance to --target), labels (anchor vs free vertices) or flips "
+                      "(faces flipped against --target)");
+  command->add_option("--up", o->up, "Axis pointing up in the pictures: auto (default: z for a primitive target or mesh, as sdm's primitives stand, else y as most mesh files), x, y or z");
+  command->add_option("--error-max", o->errorMax, "Distance at the top of the error colour bar (default: the largest measured)");
+  command->callback([o] { run(*o); });
 }
 
 }  // namespace sdm::cli
