@@ -44,6 +44,9 @@ std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<c
     radial = false;
   }
   SphereMapOptions options;
+  // Full-resolution sweeps make the map more area-preserving, which the fit needs at thin parts;
+  // small meshes can afford many (about a million vertex moves in all).
+  options.finalSweeps = int(std::clamp<std::size_t>(1000000 / std::max<std::size_t>(positions.size(), 1), 20, 200));
   return embedOnSphere(positions, triangles, options, progress).positions;
 }
 
