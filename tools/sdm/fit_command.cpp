@@ -23,7 +23,7 @@ namespace {
 struct FitCommandOptions {
   FitRequest request;
   std::string output, report, method = "sdm", density = "uniform", placement = "auto";
-  std::string preview, progress = "auto";
+  std::string preview, progress = "auto", writeTarget;
 };
 
 FitMethod parseMethod(const std::string& text) {
@@ -64,6 +64,7 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
   command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy");
   command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere");
+  command->add_option("--write-target", o->writeTarget, "Also write the target as placed (primitives: the tessellation used)");
   command->add_option("--preview", o->preview, "Write a PNG: the template as placed | the fit | the fit coloured by error");
   command->add_option("--progress", o->progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
   command->add_flag("--verbose", f.verbose, "More log lines");
@@ -74,6 +75,7 @@ void addFitCommand(CLI::App& app) {
     refuseInputs(o->output, request);
     if (!o->report.empty()) refuseInputs(o->report, request);
     if (!o->preview.empty()) checkPreviewPath(o->preview), refuseInputs(o->preview, request);
+    if (!o->writeTarget.empty()) formatFromPath(o->writeTarget), refuseInputs(o->writeTarget, request);
     const std::unique_ptr<ProgressSink> progress = makeProgressSink(o->progress);
     request.options.method = parseMethod(o->method);
     if (o->density == "uniform") request.options.density = DensityMode::Uniform;
@@ -122,6 +124,10 @@ void addFitCommand(CLI::App& app) {
       file.commit();
     }
     if (!o->preview.empty()) writeFitPreview(prepared, outcome.positions, o->preview);
+    if (!o->writeTarget.empty()) {
+      if (prepared.targetMesh.triangles.empty()) throw InputError(o->writeTarget + ": a point-cloud target has no faces to write");
+      writeMesh(prepared.targetMesh, o->writeTarget);
+    }
   });
 }
 
