@@ -23,3 +23,4 @@ sdm_host_module(sdm_fit fit sdm_param sdm_geometry sdm_mesh sdm_primitives nlohm
 sdm_host_module(sdm_eval eval sdm_fit sdm_geometry sdm_mesh TBB::tbb nlohmann_json::nlohmann_json)
 sdm_host_module(sdm_pipeline pipeline sdm_fit sdm_eval sdm_io sdm_primitives nlohmann_json::nlohmann_json TBB::tbb)
 sdm_host_module(sdm_render render sdm_io PkgConfig::STB)
+sdm_host_module(sdm_vulkan vulkan sdm_fit sdm_engine sdm_shaders TBB::tbb)

@@ -1,9 +1,5 @@
 // sdm devices: the Vulkan devices this machine offers, with their type, driver, memory and
 // compute limits, and the one `sdm fit` would pick by default. `--device N|NAME` names them.
-//
-// This command needs the Vulkan engine: it is compiled once the sdm executable links sdm_vulkan
-// (which brings engine/ onto the include path).
-#if __has_include("device_info.h")
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -126,4 +122,3 @@ void addDevicesCommand(CLI::App& app) {
 }
 
 }  // namespace sdm::cli
-#endif

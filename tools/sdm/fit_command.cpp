@@ -11,11 +11,11 @@
 #include "fit_preview.h"
 #include "progress_sinks.h"
 #include "core/errors.h"
-#include "fit/cpu_backend.h"
 #include "eval/quality.h"
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
 #include "pipeline/fit_job.h"
+#include "vulkan/backend_factory.h"
 
 namespace sdm::cli {
 namespace {
@@ -24,6 +24,7 @@ struct FitCommandOptions {
   FitRequest request;
   std::string output, report, method = "sdm", density = "uniform", placement = "auto";
   std::string preview, progress = "auto", writeTarget;
+  std::string backend = "auto", device;
 };
 
 FitMethod parseMethod(const std::string& text) {
@@ -52,6 +53,8 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--method", o->method, "sdm (default, fold-free), paper (as published) or som (plain Kohonen)");
   command->add_option("--batch", f.batch, "Selections per batch (1 = the paper's sequential order; default automatic)");
   command->add_option("--threads", f.threads, "Worker threads (default: all cores)");
+  command->add_option("--backend", o->backend, "auto (a Vulkan GPU when there is one, else the CPU), cpu or vulkan");
+  command->add_option("--device", o->device, "Vulkan device by index or part of its name (see `sdm devices`)");
   command->add_option("--features", o->request.featuresFile, "Feature constraints (JSON: template vertex -> target vertex or point)");
   command->add_option("--density", o->density, "Vertex density: uniform or curvature (eq. 19)");
   command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19)");
@@ -88,10 +91,12 @@ void addFitCommand(CLI::App& app) {
 
     const int threads = request.options.threads > 0 ? request.options.threads : int(std::thread::hardware_concurrency());
     tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(std::max(threads, 1)));
+    std::string backendDescription;
+    const std::unique_ptr<FitBackend> backend = makeBackend(o->backend, o->device, threads, backendDescription);
+    std::fprintf(stderr, "sdm fit: backend %s\n", backendDescription.c_str());
     const auto started = std::chrono::steady_clock::now();
     PreparedFit prepared = prepareFit(request);
-    CpuBackend backend(threads);
-    FitOutcome outcome = runFit(prepared.problem, request.options, backend, *progress);
+    FitOutcome outcome = runFit(prepared.problem, request.options, *backend, *progress);
     const Mesh result = fittedMesh(prepared, outcome.positions);
     writeMesh(result, o->output);
     const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -113,6 +118,7 @@ void addFitCommand(CLI::App& app) {
       nlohmann::json report = outcome.report;
       report["inputs"] = prepared.inputs;
       report["output"] = o->output;
+      report["backend"]["selected"] = backendDescription;
       report["quality"] = quality.toJson();
       report["quality"]["seconds"] = evalSeconds;
       report["wall_seconds"] = seconds;

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sdm::cli::addFitCommand(app);
   sdm::cli::addEvalCommand(app);
   sdm::cli::addRenderCommand(app);
+  sdm::cli::addDevicesCommand(app);
   sdm::installInterruptCleanup();
   try {
     app.parse(argc, argv);

@@ -1,0 +1,156 @@
+// winner_search.comp against its CPU twin (CpuBackend::findWinners, PointGrid::nearest): the
+// winners must be identical - same grid, same float arithmetic, same tie rule.
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+#include "fit/cpu_backend.h"
+#include "io/mesh_io.h"
+#include "shaders/shader_test_data.h"
+#include "support/test_support.h"
+#include "vulkan/validated_backend.h"
+
+using namespace sdm;
+using namespace sdm::test;
+
+namespace {
+
+std::vector<std::int32_t> cpuWinners(const TestMesh& m, std::span<const glm::vec3> positions,
+                                     std::span<const WinnerQuery> queries, float zeta) {
+  CpuBackend cpu(2);
+  cpu.bind(*m.topology, m.mesh.triangles, positions);
+  std::vector<std::int32_t> winners(queries.size(), 7);
+  cpu.findWinners(queries, zeta, winners);
+  return winners;
+}
+
+std::vector<std::int32_t> vulkanWinners(VulkanBackend& gpu, const TestMesh& m, std::span<const glm::vec3> positions,
+                                        std::span<const WinnerQuery> queries, float zeta) {
+  gpu.bind(*m.topology, m.mesh.triangles, positions);
+  std::vector<std::int32_t> winners(queries.size(), 7);
+  gpu.findWinners(queries, zeta, winners);
+  return winners;
+}
+
+std::size_t mismatches(const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("winner_search: identical winners on a sphere with random queries", "[shaders][winner_search]") {
+  const TestMesh sphere = sphereMesh(3);
+  Random random(11);
+  const auto queries = randomQueries(random, 3000);
+  auto gpu = validatedBackend();
+  for (const float zeta : {0.0f, 0.05f, std::numeric_limits<float>::infinity()}) {
+    INFO("zeta " << zeta);
+    const auto expected = cpuWinners(sphere, sphere.mesh.positions, queries, zeta);
+    const auto actual = vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, zeta);
+    CHECK(mismatches(expected, actual) == 0);
+    if (zeta == 0.0f) CHECK(std::count(expected.begin(), expected.end(), -1) > 0);  // some queries have no winner
+  }
+  requireNoValidationMessages(*gpu);
+}
+
+TEST_CASE("winner_search: ties go to the smaller index", "[shaders][winner_search]") {
+  // Every vertex twice, at the same position: each winner must be the first copy.
+  TestMesh sphere = sphereMesh(2);
+  const std::size_t n = sphere.mesh.positions.size();
+  std::vector<glm::vec3> doubled = sphere.mesh.positions;
+  doubled.insert(doubled.end(), sphere.mesh.positions.begin(), sphere.mesh.positions.end());
+  TestMesh twice;
+  twice.mesh.positions = doubled;
+  twice.mesh.triangles = sphere.mesh.triangles;
+  for (const glm::uvec3& t : sphere.mesh.triangles) twice.mesh.triangles.push_back(t + glm::uvec3(std::uint32_t(n)));
+  twice.topology = std::make_unique<MeshTopology>(doubled.size(), twice.mesh.triangles);
+
+  Random random(5);
+  const auto queries = randomQueries(random, 1000);
+  auto gpu = validatedBackend();
+  const auto expected = cpuWinners(twice, doubled, queries, 0.02f);
+  const auto actual = vulkanWinners(*gpu, twice, doubled, queries, 0.02f);
+  CHECK(mismatches(expected, actual) == 0);
+  for (std::int32_t w : actual) CHECK(w < std::int32_t(n));
+  requireNoValidationMessages(*gpu);
+}
+
+TEST_CASE("winner_search: random points in a box, zeta from none to everything", "[shaders][winner_search]") {
+  Random random(3);
+  TestMesh cloud = sphereMesh(4);  // only its vertex count and connectivity matter here
+  std::vector<glm::vec3> points(cloud.mesh.positions.size());
+  for (glm::vec3& p : points) p = randomInBox(random, 0.5f);
+  const auto queries = randomQueries(random, 4096, 0.8f);
+  auto gpu = validatedBackend();
+  for (const float zeta : {-0.1f, 0.0f, 0.3f}) {
+    INFO("zeta " << zeta);
+    CHECK(mismatches(cpuWinners(cloud, points, queries, zeta), vulkanWinners(*gpu, cloud, points, queries, zeta)) == 0);
+  }
+  requireNoValidationMessages(*gpu);
+}
+
+TEST_CASE("winner_search: queries past the loop budget resume and find the same winners", "[shaders][winner_search]") {
+  // A budget of 64 steps per pass forces far queries through many resumed passes.
+  const TestMesh sphere = sphereMesh(3);
+  Random random(8);
+  const auto queries = randomQueries(random, 500, 3.0f);
+  KernelTuning tuning;
+  tuning.winnerBudget = 64;
+  auto gpu = validatedBackend(tuning);
+  const auto expected = cpuWinners(sphere, sphere.mesh.positions, queries, 0.0f);
+  const auto actual = vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, 0.0f);
+  CHECK(mismatches(expected, actual) == 0);
+  CHECK(gpu->statistics().winnerResumePasses > 0);
+  requireNoValidationMessages(*gpu);
+}
+
+TEST_CASE("winner_search: the bunny's control points against a sphere template", "[shaders][winner_search]") {
+  const WeldedMesh bunny = weld(readMesh(cgalMesh("bunny00")));
+  const TestMesh sphere = sphereMesh(5);
+  // Control points and normals from the bunny's vertices, the sphere scaled around it.
+  std::vector<glm::vec3> normals(bunny.positions.size(), glm::vec3(0.0f));
+  for (const glm::uvec3& t : bunny.triangles) {
+    const glm::vec3 n = glm::cross(bunny.positions[t.y] - bunny.positions[t.x], bunny.positions[t.z] - bunny.positions[t.x]);
+    normals[t.x] += n, normals[t.y] += n, normals[t.z] += n;
+  }
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& p : bunny.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = 0.8f * glm::length(hi - lo);
+  std::vector<glm::vec3> template_(sphere.mesh.positions.size());
+  for (std::size_t i = 0; i < template_.size(); ++i) template_[i] = centre + radius * sphere.mesh.positions[i];
+  std::vector<WinnerQuery> queries(4096);
+  Random random(2);
+  for (WinnerQuery& q : queries) {
+    const std::size_t i = std::size_t(random.below(bunny.positions.size()));
+    q = {bunny.positions[i], glm::normalize(normals[i])};
+  }
+  auto gpu = validatedBackend();
+  const float zeta = 0.01f * glm::length(hi - lo);
+  const auto expected = cpuWinners(sphere, template_, queries, zeta);
+  const auto actual = vulkanWinners(*gpu, sphere, template_, queries, zeta);
+  CHECK(mismatches(expected, actual) == 0);
+  // ... and with the template moved onto the bunny's surface (winners close to their queries).
+  std::vector<glm::vec3> onSurface(template_.size());
+  for (std::size_t i = 0; i < onSurface.size(); ++i) onSurface[i] = bunny.positions[(i * 7919) % bunny.positions.size()];
+  CHECK(mismatches(cpuWinners(sphere, onSurface, queries, zeta), vulkanWinners(*gpu, sphere, onSurface, queries, zeta)) == 0);
+  requireNoValidationMessages(*gpu);
+}
+
+TEST_CASE("winner_search: identical winners above 65,536 vertices (lavapipe's loop cut-off)", "[shaders][winner_search][slow]") {
+  const TestMesh sphere = sphereMesh(7);  // 163,842 vertices
+  REQUIRE(sphere.mesh.positions.size() > 65536);
+  Random random(21);
+  // Far and near queries: inside the sphere (far from every vertex) and around its surface.
+  std::vector<WinnerQuery> queries = randomQueries(random, 2048, 1.1f);
+  for (std::size_t i = 0; i < 512; ++i) queries.push_back({0.05f * randomInBox(random), randomDirection(random)});
+  auto gpu = validatedBackend();
+  for (const float zeta : {0.0f, std::numeric_limits<float>::infinity()}) {
+    INFO("zeta " << zeta);
+    CHECK(mismatches(cpuWinners(sphere, sphere.mesh.positions, queries, zeta),
+                     vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, zeta)) == 0);
+  }
+  requireNoValidationMessages(*gpu);
+}
