@@ -37,7 +37,12 @@ ComputeDevice::ComputeDevice(const DeviceOptions& options)
 }
 
 ComputeDevice::~ComputeDevice() {
-  if (abandoned()) return;  // leaked on purpose: the driver may still be running the last submission
+  if (abandoned()) {
+    // Leaked on purpose, the instance too (destroying it destroys the device): the driver may
+    // still be running the last submission.
+    (void)instance_.release();
+    return;
+  }
   if (!lost()) vkDeviceWaitIdle(device_);  // no check: a destructor does not throw
   vkDestroyCommandPool(device_, commandPool_, nullptr);
   vkDestroyDevice(device_, nullptr);

@@ -1,5 +1,5 @@
 #pragma once
-// Running a whole fit from the tests, as `sdm fit` does, on the CPU backend.
+// Running a whole fit from the tests, as `sdm fit` does, on the CPU backend or a given one.
 #include <string>
 
 #include "eval/quality.h"
@@ -14,21 +14,26 @@ struct FitRun {
   QualityReport quality;
 };
 
-inline FitRun runFitJob(const std::string& templateInput, const std::string& targetInput, FitOptions options = {},
-                        const std::string& features = {}) {
+inline FitRun runFitJob(const std::string& templateInput, const std::string& targetInput, FitOptions options,
+                        const std::string& features, FitBackend& backend) {
   FitRequest request;
   request.templateInput = templateInput;
   request.targetInput = targetInput;
   request.options = options;
   request.featuresFile = features;
   FitRun run{prepareFit(request), {}, {}};
-  CpuBackend backend(2);
   SilentProgress progress;
   run.outcome = runFit(run.prepared.problem, request.options, backend, progress);
   QualityOptions quality;
   quality.samples = 20000;
   run.quality = evaluateQuality(run.outcome.positions, run.prepared.problem.triangles, *run.prepared.target, quality);
   return run;
+}
+
+inline FitRun runFitJob(const std::string& templateInput, const std::string& targetInput, FitOptions options = {},
+                        const std::string& features = {}) {
+  CpuBackend backend(2);
+  return runFitJob(templateInput, targetInput, options, features, backend);
 }
 
 }  // namespace sdm::test
