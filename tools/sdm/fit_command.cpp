@@ -93,9 +93,10 @@ void addFitCommand(CLI::App& app) {
     tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(std::max(threads, 1)));
     std::string backendDescription;
     const std::unique_ptr<FitBackend> backend = makeBackend(o->backend, o->device, threads, backendDescription);
-    std::fprintf(stderr, "sdm fit: backend %s\n", backendDescription.c_str());
     const auto started = std::chrono::steady_clock::now();
     PreparedFit prepared = prepareFit(request);
+    // Said only once the inputs passed their checks: a refusal stays one line.
+    std::fprintf(stderr, "sdm fit: backend %s\n", backendDescription.c_str());
     FitOutcome outcome = runFit(prepared.problem, request.options, *backend, *progress);
     const Mesh result = fittedMesh(prepared, outcome.positions);
     writeMesh(result, o->output);
