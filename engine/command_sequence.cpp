@@ -28,6 +28,8 @@ BarrierScopes scopesOf(Hazard hazard) {
     case Hazard::TransferWriteComputeRead: return {transfer, compute, VK_ACCESS_TRANSFER_WRITE_BIT, shaderAll};
     case Hazard::ComputeReadTransferWrite:
       return {compute, transfer, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT};
+    case Hazard::TransferWriteVertexRead:
+      return {transfer, VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT};
   }
   throw std::logic_error("unknown hazard");
 }
@@ -162,6 +164,11 @@ void CommandSequence::dispatchIndirect(const KernelBindings& bindings, const voi
 void CommandSequence::barrier(Hazard hazard) {
   requireRecording("barrier");
   memoryBarrier(commands_, scopesOf(hazard));
+}
+
+VkCommandBuffer CommandSequence::recordingBuffer() const {
+  requireRecording("recordingBuffer");
+  return commands_;
 }
 
 void CommandSequence::download(DeviceBuffer& buffer, VkDeviceSize bytes, VkDeviceSize offset) {

@@ -26,6 +26,7 @@ enum class Hazard {
   ComputeWriteIndirectRead,  // an indirect dispatch takes its size from what a kernel wrote
   TransferWriteComputeRead,  // a kernel reads what a fill or copy wrote
   ComputeReadTransferWrite,  // a fill or copy overwrites what a kernel read or wrote
+  TransferWriteVertexRead,   // a vertex shader reads what a staging copy wrote (the renderer's uploads)
 };
 
 class CommandSequence {
@@ -65,6 +66,10 @@ class CommandSequence {
                         const DeviceBuffer& arguments, VkDeviceSize offset);
 
   void barrier(Hazard hazard);
+
+  /// The command buffer being recorded, for the commands other engine classes record into the
+  /// same submission (render passes and draws: OffscreenTarget, GraphicsPipeline).
+  VkCommandBuffer recordingBuffer() const;
 
   /// Makes `bytes` of the buffer readable by read() after the submission (records the copy to
   /// the staging twin, or nothing but the final host barrier with host-visible buffers).

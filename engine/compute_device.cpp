@@ -1,9 +1,26 @@
 #include "compute_device.h"
 
+#include <vector>
+
 #include "device_selection.h"
 #include "vk_check.h"
 
 namespace sdm::engine {
+namespace {
+
+// The first family that draws and computes (Vulkan guarantees one on any device with graphics).
+std::uint32_t graphicsQueueFamily(const DeviceInfo& info) {
+  std::uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(info.handle, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(info.handle, &count, families.data());
+  constexpr VkQueueFlags wanted = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+  for (std::uint32_t i = 0; i < count; ++i)
+    if ((families[i].queueFlags & wanted) == wanted && families[i].queueCount > 0) return i;
+  throw VulkanError(info.name + " has no queue that can draw (compute only)", VK_ERROR_FEATURE_NOT_PRESENT);
+}
+
+}  // namespace
 
 ComputeDevice::ComputeDevice(const DeviceOptions& options)
     : instance_(std::make_unique<Instance>(InstanceOptions{options.validation, options.synchronizationValidation})),
@@ -11,10 +28,11 @@ ComputeDevice::ComputeDevice(const DeviceOptions& options)
   const std::vector<DeviceInfo> devices = describeDevices(*instance_);
   info_ = devices[selectDevice(devices, options.device)];
   vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
+  queueFamily_ = options.graphicsQueue ? graphicsQueueFamily(info_) : *info_.computeQueueFamily;
 
   const float priority = 1.0f;
   auto queueInfo = vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
-  queueInfo.queueFamilyIndex = *info_.computeQueueFamily;
+  queueInfo.queueFamilyIndex = queueFamily_;
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
   auto deviceInfo = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);

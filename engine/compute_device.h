@@ -1,8 +1,9 @@
 #pragma once
 // The device the engine computes on (Kompute's "Manager"): the instance, the chosen physical
-// device, a logical device with one compute queue, and the rules every submission follows: a
-// fence waited with a timeout, and a device that was lost (or stopped answering) refuses all
-// further work with the same clear error instead of hanging.
+// device, a logical device with one queue (compute, or graphics and compute for the renderer),
+// and the rules every submission follows: a fence waited with a timeout, and a device that was
+// lost (or stopped answering) refuses all further work with the same clear error instead of
+// hanging.
 #include <vulkan/vulkan.h>
 
 #include <chrono>
@@ -25,6 +26,9 @@ struct DeviceOptions {
   bool synchronizationValidation = false;  // with validation: also check the barriers
   MemoryStrategy memory = MemoryStrategy::Auto;
   std::chrono::milliseconds fenceTimeout{std::chrono::seconds(60)};
+  /// The queue must also draw (a family with graphics and compute), for the renderer. Off, the
+  /// compute backend keeps its preferred family, a dedicated compute one where there is one.
+  bool graphicsQueue = false;
 };
 
 class ComputeDevice {
@@ -38,7 +42,7 @@ class ComputeDevice {
   const DeviceInfo& info() const { return info_; }
   VkDevice handle() const { return device_; }
   VkQueue queue() const { return queue_; }
-  std::uint32_t queueFamily() const { return *info_.computeQueueFamily; }
+  std::uint32_t queueFamily() const { return queueFamily_; }
   VkCommandPool commandPool() const { return commandPool_; }
   /// Buffers are host-visible and mapped (MemoryStrategy::HostVisible in effect).
   bool hostVisibleBuffers() const { return hostVisible_; }
@@ -66,6 +70,7 @@ class ComputeDevice {
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t queueFamily_ = 0;
   VkCommandPool commandPool_ = VK_NULL_HANDLE;
   bool hostVisible_ = false;
   std::chrono::milliseconds fenceTimeout_;

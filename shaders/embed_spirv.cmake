@@ -1,4 +1,5 @@
-# Compiles one kernel to SPIR-V and writes shaders/<NAME>.spv.h (run by shaders/CMakeLists.txt):
+# Compiles one shader (a kernel, or a vertex or fragment stage: glslang takes the stage from the
+# file's extension) to SPIR-V and writes shaders/<NAME>.spv.h (run by shaders/CMakeLists.txt):
 #
 #   namespace sdm::shaders::<NAME> {
 #   inline constexpr std::array<std::uint32_t, N> spirv = {...};

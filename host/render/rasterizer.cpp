@@ -6,32 +6,14 @@
 #include <cmath>
 #include <limits>
 
+#include "render/camera.h"
+#include "render/ghost_tint.h"
 #include "render/palette.h"
 
 namespace sdm {
 namespace {
 
-using palette::kBackground, palette::kGrey, palette::kRed, palette::kGhost;
-
-struct Camera {
-  glm::vec3 right, up, forward, centre;
-  float pixelsPerUnit, half;
-  glm::vec3 project(const glm::vec3& p) const {  // pixel x, pixel y, depth
-    const glm::vec3 d = p - centre;
-    return {half + glm::dot(d, right) * pixelsPerUnit, half - glm::dot(d, up) * pixelsPerUnit, glm::dot(d, forward)};
-  }
-};
-
-Camera cameraFor(const View& view, const Framing& framing, int size) {
-  Camera c;
-  c.forward = glm::normalize(view.direction);
-  c.right = glm::normalize(glm::cross(c.forward, view.up));
-  c.up = glm::cross(c.right, c.forward);
-  c.centre = framing.centre;
-  c.half = 0.5f * float(size);
-  c.pixelsPerUnit = 0.95f * c.half / std::max(framing.radius, 1e-30f);
-  return c;
-}
+using palette::kBackground, palette::kGrey, palette::kRed;
 
 // Twice the signed area of (a, b, p). Evaluated from the lexicographically smaller endpoint, so
 // that the two triangles sharing an edge get exactly opposite values: no pixel centre on a shared
@@ -115,7 +97,6 @@ Framing frameAll(std::span<const glm::vec3> positions) {
 Image renderView(const RenderMesh& mesh, const View& view, const Framing& framing, int size, const RenderMesh* ghost) {
   const Camera camera = cameraFor(view, framing, size);
   Image image(size, size, kBackground);
-  const glm::vec3 light = glm::normalize(-camera.forward + 0.5f * camera.up + 0.3f * camera.right);
   std::vector<float> depth(std::size_t(size) * size, std::numeric_limits<float>::infinity());
   rasterize(mesh, camera, size, depth, [&](std::uint32_t f, const glm::vec3& w, int x, int y) {
     const glm::uvec3 t = mesh.triangles[f];
@@ -126,28 +107,14 @@ Image renderView(const RenderMesh& mesh, const View& view, const Framing& framin
     if (!mesh.vertexColours.empty())
       base = w.x * mesh.vertexColours[t.x] + w.y * mesh.vertexColours[t.y] + w.z * mesh.vertexColours[t.z];
     if ((back && mesh.backFacesRed) || (!mesh.redFaces.empty() && mesh.redFaces[f])) base = kRed;
-    const float lambert = length > 0.0f ? std::fabs(glm::dot(n / length, light)) : 1.0f;
+    const float lambert = length > 0.0f ? std::fabs(glm::dot(n / length, camera.light)) : 1.0f;
     image.set(x, y, base * (1.0f - mesh.shading + mesh.shading * lambert));
   });
   if (ghost && !ghost->triangles.empty()) {
-    // The ghost is blended over whatever it hides or covers: faint, never hiding the fit. Within
-    // `coincident` of the mesh it is left out, or a fit lying on its target would be speckled.
-    const float coincident = 0.01f * framing.radius;
+    // Within 1 % of the framing radius the ghost is the mesh's own surface: left out.
     std::vector<float> ghostDepth(std::size_t(size) * size, std::numeric_limits<float>::infinity());
-    std::vector<std::uint8_t> covered(std::size_t(size) * size, 0);
-    rasterize(*ghost, camera, size, ghostDepth, [&](std::uint32_t, const glm::vec3&, int x, int y) {
-      covered[std::size_t(y) * size + x] = 1;
-    });
-    for (int y = 0; y < size; ++y)
-      for (int x = 0; x < size; ++x) {
-        const std::size_t i = std::size_t(y) * size + x;
-        if (!covered[i]) continue;
-        float opacity = 0.0f;
-        if (!std::isfinite(depth[i])) opacity = 0.25f;
-        else if (ghostDepth[i] < depth[i] - coincident) opacity = 0.3f;
-        else if (ghostDepth[i] > depth[i] + coincident) opacity = 0.12f;
-        if (opacity > 0.0f) image.set(x, y, (1.0f - opacity) * image.get(x, y) + opacity * kGhost);
-      }
+    rasterize(*ghost, camera, size, ghostDepth, [](std::uint32_t, const glm::vec3&, int, int) {});
+    tintGhost(image, depth, ghostDepth, 0.01f * framing.radius);
   }
   return image;
 }

@@ -1,5 +1,13 @@
 #include "render/renderer.h"
 
+#include <atomic>
+#include <cstdlib>
+#include <iostream>
+
+#include "core/errors.h"
+#include "instance.h"
+#include "render/vulkan_renderer.h"
+
 namespace sdm {
 namespace {
 
@@ -18,8 +26,36 @@ class SoftwareRenderer final : public Renderer {
 
 std::unique_ptr<Renderer> makeSoftwareRenderer() { return std::make_unique<SoftwareRenderer>(); }
 
-// A GPU renderer plugs in here: try to create it, fall back to software when no device opens
-// (docs/render.md).
-std::unique_ptr<Renderer> makeRenderer() { return makeSoftwareRenderer(); }
+RendererChoice parseRendererChoice(const std::string& text, const std::string& option) {
+  if (text == "auto") return RendererChoice::Auto;
+  if (text == "vulkan") return RendererChoice::Vulkan;
+  if (text == "software") return RendererChoice::Software;
+  throw InputError(option + ": unknown renderer '" + text + "' (auto, vulkan or software)");
+}
+
+RendererChoice rendererChoiceFromEnvironment() {
+  const char* value = std::getenv("SDM_RENDERER");
+  return value && *value ? parseRendererChoice(value, "SDM_RENDERER") : RendererChoice::Auto;
+}
+
+// Vulkan first, software when no device opens (docs/render.md): every caller (sdm render, the fit
+// preview) comes through here, so a renderer plugs in behind this one function.
+std::unique_ptr<Renderer> makeRenderer(RendererChoice choice) {
+  if (choice == RendererChoice::Software) return makeSoftwareRenderer();
+  try {
+    engine::DeviceOptions options;
+    options.validation = engine::validationRequestedByEnvironment();
+    return std::make_unique<VulkanRenderer>(options);
+  } catch (const std::exception& e) {
+    if (choice == RendererChoice::Vulkan) throw InputError(std::string("the Vulkan renderer cannot start: ") + e.what());
+    // Once per process: a program drawing many pictures says it once.
+    static std::atomic<bool> said{false};
+    if (!said.exchange(true))
+      std::cerr << "sdm: drawing with the software renderer: the Vulkan renderer cannot start (" << e.what() << ")\n";
+    return makeSoftwareRenderer();
+  }
+}
+
+std::unique_ptr<Renderer> makeRenderer() { return makeRenderer(rendererChoiceFromEnvironment()); }
 
 }  // namespace sdm

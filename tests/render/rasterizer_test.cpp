@@ -1,5 +1,6 @@
 // Scenes whose pictures can be predicted without the renderer: the silhouette of a sphere, a cube
-// seen face-on, a flat grid with a block of reversed faces.
+// seen face-on, a flat grid with a block of reversed faces. Each is drawn by the software and by
+// the Vulkan renderer (validated), which must both come out as predicted.
 #include <glm/geometric.hpp>
 
 #include <catch2/catch.hpp>
@@ -10,6 +11,7 @@
 #include "render/palette.h"
 #include "render/rasterizer.h"
 #include "render/renderer.h"
+#include "renderers_under_test.h"
 
 using namespace sdm;
 using namespace sdm::test;
@@ -19,13 +21,15 @@ namespace {
 // The camera of rasterizer.cpp: the framing ball's radius spans 0.95 of half the view.
 double pixelsPerUnit(const Framing& framing, int size) { return 0.95 * 0.5 * size / framing.radius; }
 
-View frontView() { return standardViews(1).front(); }
+View frontView() { return standardViews(1).front(); }  // looks along +y, z up, x to the right
 
-// Through makeRenderer(), so that these predictions also check whichever renderer it gives.
-Image draw(const RenderMesh& mesh, const View& view, const Framing& framing, int size, const RenderMesh* ghost = nullptr) {
+Image draw(Renderer& renderer, const RenderMesh& mesh, const View& view, const Framing& framing, int size,
+           const RenderMesh* ghost = nullptr) {
   const std::vector<View> views = {view};
-  return makeRenderer()->render({mesh, ghost, framing}, views, size).at(0);
-}  // looks along +y, z up, x to the right
+  Image image = renderer.render({mesh, ghost, framing}, views, size).at(0);
+  requireNoValidationMessages(renderer);
+  return image;
+}
 
 // A flat n x n grid of square cells in the plane y = 0 covering x, z in [-1, 1], facing the front
 // camera (normal -y). Cells with column in [c0, c1] and row in [r0, r1] are wound the other way.
@@ -49,6 +53,9 @@ Mesh gridWithReversedBlock(int n, int c0, int c1, int r0, int r1) {
 }  // namespace
 
 TEST_CASE("a sphere's silhouette covers pi r^2 pixels", "[render]") {
+  const RendererChoice choice = GENERATE(RendererChoice::Software, RendererChoice::Vulkan);
+  const std::unique_ptr<Renderer> renderer = rendererUnderTest(choice);
+  INFO(renderer->name());
   PrimitiveSpec spec;
   spec.kind = "sphere";
   spec.level = 5;
@@ -58,7 +65,7 @@ TEST_CASE("a sphere's silhouette covers pi r^2 pixels", "[render]") {
   const double r = pixelsPerUnit(framing, size);  // the unit sphere's radius in pixels
   for (const View& view : standardViews(6)) {
     INFO(view.name);
-    const Image image = draw({sphere.positions, sphere.triangles}, view, framing, size);
+    const Image image = draw(*renderer, {sphere.positions, sphere.triangles}, view, framing, size);
     const PixelBox drawn = pixelsWhere(image, [](glm::vec3 c) { return !isBackground(c); });
     CHECK(drawn.count == Approx(M_PI * r * r).epsilon(0.01));
     // Centred: the box spans the diameter around the middle of the view.
@@ -70,6 +77,9 @@ TEST_CASE("a sphere's silhouette covers pi r^2 pixels", "[render]") {
 }
 
 TEST_CASE("a cube seen face-on is a square of known size and one shade", "[render]") {
+  const RendererChoice choice = GENERATE(RendererChoice::Software, RendererChoice::Vulkan);
+  const std::unique_ptr<Renderer> renderer = rendererUnderTest(choice);
+  INFO(renderer->name());
   PrimitiveSpec spec;
   spec.kind = "box";
   spec.resolution = 4;
@@ -77,7 +87,7 @@ TEST_CASE("a cube seen face-on is a square of known size and one shade", "[rende
   const Framing framing{glm::vec3(0.0f), 1.1f};  // edges fall between pixel centres
   const int size = 200;
   const View view = frontView();
-  const Image image = draw({cube.positions, cube.triangles}, view, framing, size);
+  const Image image = draw(*renderer, {cube.positions, cube.triangles}, view, framing, size);
   const double side = pixelsPerUnit(framing, size);  // 86.4 pixels
   const PixelBox drawn = pixelsWhere(image, [](glm::vec3 c) { return !isBackground(c); });
   CHECK(drawn.x1 - drawn.x0 + 1 == Approx(side).margin(1.0));
@@ -99,12 +109,15 @@ TEST_CASE("a cube seen face-on is a square of known size and one shade", "[rende
 }
 
 TEST_CASE("reversed faces are red exactly where they are", "[render]") {
+  const RendererChoice choice = GENERATE(RendererChoice::Software, RendererChoice::Vulkan);
+  const std::unique_ptr<Renderer> renderer = rendererUnderTest(choice);
+  INFO(renderer->name());
   const int n = 10;
   const int c0 = 2, c1 = 4, r0 = 5, r1 = 7;  // x in [-0.6, 0], z in [0, 0.6]
   const Mesh grid = gridWithReversedBlock(n, c0, c1, r0, r1);
   const Framing framing{glm::vec3(0.0f), 1.25f};
   const int size = 200;
-  const Image image = draw({grid.positions, grid.triangles}, frontView(), framing, size);
+  const Image image = draw(*renderer, {grid.positions, grid.triangles}, frontView(), framing, size);
 
   // Pixel centres inside the block's screen rectangle: x = 100 + 76 x_world, y = 100 - 76 z_world.
   const double s = pixelsPerUnit(framing, size), half = 0.5 * size;
@@ -130,7 +143,7 @@ TEST_CASE("reversed faces are red exactly where they are", "[render]") {
     marked.backFacesRed = false;
     // Seen from behind, the same block is red and the rest is not.
     const View back = standardViews(5).back();
-    const Image fromBehind = draw(marked, back, framing, size);
+    const Image fromBehind = draw(*renderer, marked, back, framing, size);
     const PixelBox redBehind = pixelsWhere(fromBehind, isRed);
     CHECK(redBehind.count == Approx(red.count).margin(2 * (x1 - x0 + y1 - y0 + 2)));
     CHECK(pixelsWhere(fromBehind, [](glm::vec3 c) { return !isBackground(c); }).count > 4 * redBehind.count);
@@ -138,6 +151,9 @@ TEST_CASE("reversed faces are red exactly where they are", "[render]") {
 }
 
 TEST_CASE("pictures are never blank, whichever view and up axis", "[render]") {
+  const RendererChoice choice = GENERATE(RendererChoice::Software, RendererChoice::Vulkan);
+  const std::unique_ptr<Renderer> renderer = rendererUnderTest(choice);
+  INFO(renderer->name());
   PrimitiveSpec spec;
   spec.kind = "humanoid";
   spec.resolution = 24;
@@ -146,7 +162,7 @@ TEST_CASE("pictures are never blank, whichever view and up axis", "[render]") {
   for (UpAxis up : {UpAxis::X, UpAxis::Y, UpAxis::Z})
     for (const View& view : standardViews(6, up)) {
       INFO(view.name << " up " << int(up));
-      const Image image = draw({humanoid.positions, humanoid.triangles}, view, framing, 96);
+      const Image image = draw(*renderer, {humanoid.positions, humanoid.triangles}, view, framing, 96);
       const PixelBox drawn = pixelsWhere(image, [](glm::vec3 c) { return !isBackground(c); });
       CHECK(drawn.count > 96 * 96 / 50);
       // Framed: nothing touches the border.
@@ -160,16 +176,22 @@ TEST_CASE("pictures are never blank, whichever view and up axis", "[render]") {
 }
 
 TEST_CASE("the z-up front view stands a humanoid upright", "[render]") {
+  const RendererChoice choice = GENERATE(RendererChoice::Software, RendererChoice::Vulkan);
+  const std::unique_ptr<Renderer> renderer = rendererUnderTest(choice);
+  INFO(renderer->name());
   PrimitiveSpec spec;
   spec.kind = "humanoid";
   spec.resolution = 24;
   const Mesh humanoid = makePrimitive(spec);  // 2 tall along z, 1.6 wide along x, 0.48 deep
-  const Image image = draw({humanoid.positions, humanoid.triangles}, frontView(), frameAll(humanoid.positions), 128);
+  const Image image = draw(*renderer, {humanoid.positions, humanoid.triangles}, frontView(), frameAll(humanoid.positions), 128);
   const PixelBox drawn = pixelsWhere(image, [](glm::vec3 c) { return !isBackground(c); });
   CHECK(drawn.y1 - drawn.y0 > drawn.x1 - drawn.x0);  // taller than wide
 }
 
 TEST_CASE("a ghost lying on the mesh leaves it untouched and tints only what sticks out", "[render]") {
+  const RendererChoice choice = GENERATE(RendererChoice::Software, RendererChoice::Vulkan);
+  const std::unique_ptr<Renderer> renderer = rendererUnderTest(choice);
+  INFO(renderer->name());
   PrimitiveSpec spec;
   spec.kind = "sphere";
   spec.level = 3;
@@ -179,12 +201,12 @@ TEST_CASE("a ghost lying on the mesh leaves it untouched and tints only what sti
   const RenderMesh mesh{sphere.positions, sphere.triangles};
   const Framing framing{glm::vec3(0.0f), 1.3f};
   const View view = frontView();
-  const Image plain = draw(mesh, view, framing, 128);
+  const Image plain = draw(*renderer, mesh, view, framing, 128);
   const RenderMesh same{sphere.positions, sphere.triangles};
-  CHECK(draw(mesh, view, framing, 128, &same).rgb == plain.rgb);
+  CHECK(draw(*renderer, mesh, view, framing, 128, &same).rgb == plain.rgb);
 
   const RenderMesh around{bigger.positions, bigger.triangles};
-  const Image ghosted = draw(mesh, view, framing, 128, &around);
+  const Image ghosted = draw(*renderer, mesh, view, framing, 128, &around);
   int tintedBackground = 0, changedMesh = 0;
   for (int y = 0; y < 128; ++y)
     for (int x = 0; x < 128; ++x) {

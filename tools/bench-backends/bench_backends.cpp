@@ -178,23 +178,36 @@ std::string rate(double count, double ms) {
   return text;
 }
 
+// "4,5,6" -> {4, 5, 6}; "" -> none. (CLI11 reads an empty list as one level 0.)
+std::vector<int> parseLevels(const std::string& text) {
+  std::vector<int> levels;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    if (end > begin) levels.push_back(std::stoi(text.substr(begin, end - begin)));
+    begin = end + 1;
+  }
+  return levels;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sdm-bench-backends: CPU and Vulkan backends side by side (markdown tables)"};
-  std::vector<int> levels{4, 5, 6, 7}, fitLevels{4, 5};
+  std::string levelsText = "4,5,6,7", fitLevelsText = "4,5";
   std::string target = std::string(SDM_REPOSITORY_DIR) + "/.cache/cgal/meshes/bunny00.off";
   std::string device;
   int repeats = 5, threads = 0;
   std::uint64_t seed = 1;
-  app.add_option("--levels", levels, "Sphere template levels for the kernel table (4: 2,562 vertices ... 7: 163,842)")->delimiter(',');
-  app.add_option("--fit-levels", fitLevels, "Levels for whole fits (none: --fit-levels '')")->delimiter(',');
+  app.add_option("--levels", levelsText, "Sphere template levels for the kernel table (4: 2,562 vertices ... 7: 163,842; none: '')");
+  app.add_option("--fit-levels", fitLevelsText, "Levels for whole fits (none: --fit-levels '')");
   app.add_option("--target", target, "Target mesh");
   app.add_option("--device", device, "Vulkan device: index or part of its name");
   app.add_option("--repeats", repeats, "Repeats per kernel measurement (the median is shown)");
   app.add_option("--threads", threads, "CPU backend threads (default: all cores)");
   app.add_option("--seed", seed, "Seed of the fits");
   CLI11_PARSE(app, argc, argv);
+  const std::vector<int> levels = parseLevels(levelsText), fitLevels = parseLevels(fitLevelsText);
   if (threads <= 0) threads = int(std::thread::hardware_concurrency());
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
 

@@ -36,6 +36,7 @@ enum class Colouring { Shaded, Error, Labels, Flips };
 
 struct RenderOptions {
   std::string mesh, target, output, color = "shaded", up = "auto";
+  std::string renderer;  // auto, vulkan, software; empty: SDM_RENDERER, else auto
   int views = 4, size = 512;
   float errorMax = 0.0f;
 };
@@ -117,6 +118,7 @@ std::string countOf(std::size_t n, const char* what) { return std::to_string(n) 
 void run(const RenderOptions& o) {
   const Colouring colouring = parseColouring(o.color);
   const UpAxis up = parseUp(o.up, o);
+  const RendererChoice rendererChoice = o.renderer.empty() ? rendererChoiceFromEnvironment() : parseRendererChoice(o.renderer);
   if (o.size < 16 || o.size > 8192) throw InputError("--size: must be between 16 and 8192 pixels");
   if (o.views < 1 || o.views > 6) throw InputError("--views: must be between 1 and 6 (front, side, top, three-quarter, back, bottom)");
   if (!(o.errorMax >= 0.0f) || !std::isfinite(o.errorMax)) throw InputError("--error-max: must be a positive distance");
@@ -177,7 +179,7 @@ void run(const RenderOptions& o) {
     everything.insert(everything.end(), target->mesh.positions.begin(), target->mesh.positions.end());
   }
   const RenderScene scene{subject, target && !ghost.triangles.empty() ? &ghost : nullptr, frameAll(everything)};
-  std::unique_ptr<Renderer> renderer = makeRenderer();
+  std::unique_ptr<Renderer> renderer = makeRenderer(rendererChoice);
   const Image image = renderFigure(*renderer, scene, standardViews(o.views, up), o.size, legend ? &*legend : nullptr);
   writePng(image, o.output);
   std::cerr << "sdm render: wrote " << o.output << " (" << image.width << "x" << image.height << ", " << renderer->name()
@@ -198,6 +200,9 @@ void addRenderCommand(CLI::App& app) {
                       "shaded (default), error (distance to --target), labels (anchor vs free vertices) or flips "
                       "(faces flipped against --target)");
   command->add_option("--up", o->up, "Axis pointing up in the pictures: auto (default: z for a primitive target or mesh, as sdm's primitives stand, else y as most mesh files), x, y or z");
+  command->add_option("--renderer", o->renderer,
+                      "auto (default: Vulkan when a device opens, else software), vulkan (fail without a device) or software; "
+                      "default from SDM_RENDERER");
   command->add_option("--error-max", o->errorMax, "Distance at the top of the error colour bar (default: the largest measured)");
   command->callback([o] { run(*o); });
 }
