@@ -4,7 +4,9 @@
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "param/star_shape.h"
 #include "fit/surface_untangler.h"
@@ -31,8 +33,38 @@ glm::vec3 areaCentroid(std::span<const glm::vec3> p, std::span<const glm::uvec3>
   return glm::vec3(total > 0.0 ? sum / total : glm::dvec3(0.0));
 }
 
+// How unevenly the radial projection spreads a surface's area over the sphere: the ratio of the
+// 95th to the 5th area-weighted percentile of (share of the sphere) / (share of the surface) per
+// face. 1 for a sphere; about 4 for a capped cylinder, whose caps shrink to small polar caps.
+double radialAreaSpread(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                        std::span<const dvec3> sphere) {
+  std::vector<std::pair<double, double>> ratioAndArea(triangles.size());
+  double surfaceTotal = 0.0, sphereTotal = 0.0;
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const glm::uvec3 t = triangles[f];
+    const double surface = 0.5 * glm::length(glm::cross(dvec3(positions[t.y] - positions[t.x]), dvec3(positions[t.z] - positions[t.x])));
+    const double onSphere = 0.5 * glm::length(glm::cross(sphere[t.y] - sphere[t.x], sphere[t.z] - sphere[t.x]));
+    ratioAndArea[f] = {onSphere / std::max(surface, 1e-300), surface};
+    surfaceTotal += surface;
+    sphereTotal += onSphere;
+  }
+  if (!(surfaceTotal > 0.0) || !(sphereTotal > 0.0)) return std::numeric_limits<double>::infinity();
+  std::sort(ratioAndArea.begin(), ratioAndArea.end());
+  auto percentile = [&](double q) {
+    double covered = 0.0;
+    for (const auto& [ratio, area] : ratioAndArea)
+      if ((covered += area) >= q * surfaceTotal) return ratio;
+    return ratioAndArea.back().first;
+  };
+  return percentile(0.95) / std::max(percentile(0.05), 1e-300);
+}
+
+// Radial projection is kept while it spreads area at most this unevenly: beyond it the relaxation
+// cannot move enough vertices onto the parts the projection shrinks (a cylinder's caps).
+constexpr double kRadialAreaSpread = 2.0;
+
 // A surface's sphere map: radial projection when that is one-to-one (star-shaped about its
-// centroid), else the progressive embedding.
+// centroid) and spreads area nearly evenly, else the progressive embedding.
 std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles, bool& radial,
                                ProgressSink& progress) {
   const glm::vec3 centre = areaCentroid(positions, triangles);
@@ -40,7 +72,8 @@ std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<c
   if (radial) {
     std::vector<dvec3> sphere(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) sphere[i] = glm::normalize(dvec3(positions[i] - centre));
-    if (countInvertedOnSphere(sphere, triangles) == 0) return sphere;
+    if (countInvertedOnSphere(sphere, triangles) == 0 && radialAreaSpread(positions, triangles, sphere) <= kRadialAreaSpread)
+      return sphere;
     radial = false;
   }
   SphereMapOptions options;
