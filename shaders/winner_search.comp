@@ -27,6 +27,10 @@ layout(push_constant, std430) uniform WinnerSearchPush {
   uint queryCount;
   float zeta;   // accept SD >= -zeta; +infinity accepts every vertex (plain Kohonen)
   uint resume;  // 0: a fresh batch; 1: continue the queries left UNFINISHED
+  // No vertex is farther than this from where it was when the grid was built: every lower
+  // bound on a cell's distance is lowered by it, so a grid built a few batches ago still gives
+  // the exact winner (the host rebuilds once the slack reaches a few cells).
+  float slack;
 } pc;
 
 layout(std430, binding = 0) readonly buffer Positions { float positions[]; };
@@ -104,8 +108,8 @@ void search(uint q) {
         break;
       }
       if (shell > 0) {
-        precise float bound = float(shell - 1) * cellSize + wall;
-        if (bound * bound > best) {
+        precise float bound = float(shell - 1) * cellSize + wall - pc.slack;
+        if (bound > 0.0 && bound * bound > best) {
           done = true;
           break;
         }
@@ -128,7 +132,7 @@ void search(uint q) {
     // whole plane of rows at once when its z alone is too far. (A lower bound, with a margin of
     // a hundredth of a cell for the rounding of cell coordinates: skipping never changes the
     // winner, it only saves reads.)
-    precise float gapZ = max(max(float(z) - c.z, c.z - float(z + 1)) - 0.01, 0.0) * cellSize;
+    precise float gapZ = max(max(max(float(z) - c.z, c.z - float(z + 1)) - 0.01, 0.0) * cellSize - pc.slack, 0.0);
     if (gapZ * gapZ > best) {
       z += 1;
       y = y0;
@@ -160,8 +164,8 @@ void search(uint q) {
     }
     x0 = max(x0, 0);
     x1 = min(x1, dims.x - 1);
-    precise float gapX = max(max(float(x0) - c.x, c.x - float(x1 + 1)) - 0.01, 0.0) * cellSize;
-    precise float gapY = max(max(float(rowY) - c.y, c.y - float(rowY + 1)) - 0.01, 0.0) * cellSize;
+    precise float gapX = max(max(max(float(x0) - c.x, c.x - float(x1 + 1)) - 0.01, 0.0) * cellSize - pc.slack, 0.0);
+    precise float gapY = max(max(max(float(rowY) - c.y, c.y - float(rowY + 1)) - 0.01, 0.0) * cellSize - pc.slack, 0.0);
     precise float gap2 = gapX * gapX + gapY * gapY + gapZ * gapZ;
     if (x0 <= x1 && !(gap2 > best)) {
       cursor = cellStart[gridCellIndex(grid, x0, rowY, rowZ)];

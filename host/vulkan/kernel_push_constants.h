@@ -28,11 +28,13 @@ struct WinnerSearchPush {
   std::uint32_t queryCount;
   float zeta;
   std::uint32_t resume;
+  float slack;  // how far any vertex may have moved since the grid was built
 };
 SDM_CHECK_BLOCK(winner_search, WinnerSearchPush);
 SDM_CHECK_MEMBER(winner_search, WinnerSearchPush, queryCount);
 SDM_CHECK_MEMBER(winner_search, WinnerSearchPush, zeta);
 SDM_CHECK_MEMBER(winner_search, WinnerSearchPush, resume);
+SDM_CHECK_MEMBER(winner_search, WinnerSearchPush, slack);
 
 struct NeighbourhoodUpdatePush {
   std::uint32_t touchedCount;

@@ -1,5 +1,7 @@
 #include "vulkan/vulkan_backend.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
@@ -105,8 +107,22 @@ void VulkanBackend::bind(const MeshTopology& topology, std::span<const glm::uvec
   submit("positions", started);
 }
 
+void VulkanBackend::noteMoved(std::uint32_t vertex, const glm::vec3& position) {
+  if (gridStale_ || gridPositions_.empty()) return;  // rebuilt before the next search anyway
+  gridSlack_ = std::max(gridSlack_, glm::length(position - gridPositions_[vertex]));
+}
+
+bool VulkanBackend::gridNeedsRebuild() const {
+  // A slack of k cells makes each query visit about k more shells of cells; a rebuild costs a
+  // pass over every vertex. On sphere:L6 -> bunny00 (lavapipe, 2 cores) grid + search took
+  // 5.4 s at k = 0.5, 2.6 s at 4, 2.5 s at 8 and 5.4 s at 16. The winners are exact whatever k.
+  constexpr float kSlackCells = 4.0f;
+  return gridStale_ || !(gridSlack_ <= kSlackCells * lastLayout_.cellSize);
+}
+
 void VulkanBackend::markChanged(std::uint32_t vertex, const glm::vec3& position) {
   mirror_[vertex] = position;
+  noteMoved(vertex, position);
   if (fullUploadPending_) return;  // the full upload sends the mirror
   std::int32_t& slot = changedSlot_[vertex];
   if (slot < 0) {
@@ -142,7 +158,6 @@ void VulkanBackend::recordPositionUploads() {
     sequence_.upload(changedValues_, floats(changedPositions_));
     stats_.positionBytesUploaded += changedVertices_.size() * (sizeof(std::uint32_t) + sizeof(glm::vec3));
     scatterCount_ = std::uint32_t(changedVertices_.size());
-    gridStale_ = true;
   }
   for (std::uint32_t v : changedVertices_) changedSlot_[v] = -1;
   changedVertices_.clear();
@@ -162,12 +177,14 @@ void VulkanBackend::recordPositionScatter() {
 }
 
 void VulkanBackend::recordGridRebuildIfStale() {
-  if (!gridStale_) return;
+  if (!gridNeedsRebuild()) return;
   sequence_.startTimer("grid");
   grid_.recordRebuild(sequence_, positions_.buffer());
   sequence_.barrier(Hazard::ComputeWriteComputeRead);  // the winner search reads the grid
   sequence_.stopTimer();
   grid_.recordLayoutDownload(sequence_);
+  gridPositions_ = mirror_;  // what the positions buffer holds once this sequence's uploads are in
+  gridSlack_ = 0.0f;
   gridStale_ = false;
   gridRebuilt_ = true;
   ++stats_.gridRebuilds;
@@ -196,14 +213,16 @@ void VulkanBackend::findWinners(std::span<const WinnerQuery> queries, float zeta
   sequence_.begin();
   recordPositionUploads();
   sequence_.upload(queries_.buffer(), queries.data(), queries.size_bytes());
-  if (gridStale_) grid_.recordPreparation(sequence_);
+  if (gridNeedsRebuild()) grid_.recordPreparation(sequence_);
   recordPositionScatter();
   gridRebuilt_ = false;
   recordGridRebuildIfStale();
+  // A margin for the rounding of the host's displacement (a larger slack only prunes less).
+  const float slack = gridSlack_ > 0.0f ? gridSlack_ * 1.001f + 1e-6f * lastLayout_.cellSize : 0.0f;
   winnerSearch_.bind({&positions_.buffer(), &queries_.buffer(), &grid_.layoutBuffer(), &grid_.cellStart(),
                       &grid_.cellPoints(), &winners_.buffer(), &searchState_.buffer()});
   sequence_.startTimer("winners");
-  sequence_.dispatch(winnerSearch_, WinnerSearchPush{count, zeta, 0}, count);
+  sequence_.dispatch(winnerSearch_, WinnerSearchPush{count, zeta, 0, slack}, count);
   sequence_.stopTimer();
   sequence_.download(winners_.buffer(), winners_.bytes(count));
   submit("winners", started);
@@ -216,7 +235,7 @@ void VulkanBackend::findWinners(std::span<const WinnerQuery> queries, float zeta
     const auto resumed = Clock::now();
     sequence_.begin();
     sequence_.startTimer("winners");
-    sequence_.dispatch(winnerSearch_, WinnerSearchPush{count, zeta, 1}, count);
+    sequence_.dispatch(winnerSearch_, WinnerSearchPush{count, zeta, 1, slack}, count);
     sequence_.stopTimer();
     sequence_.download(winners_.buffer(), winners_.bytes(count));
     submit("winners", resumed);
@@ -274,8 +293,7 @@ void VulkanBackend::applyNeighbourhoodUpdates(const NeighbourhoodBatch& batch, s
   sequence_.read(moved_.buffer(), moved.data(), moved_.bytes(3 * std::size_t(touched)));
 
   for (std::uint32_t i = 0; i < touched; ++i)
-    if (!batch.anchored[i]) mirror_[batch.vertices[i]] = moved[i];
-  gridStale_ = true;
+    if (!batch.anchored[i]) mirror_[batch.vertices[i]] = moved[i], noteMoved(batch.vertices[i], moved[i]);
 }
 
 void VulkanBackend::uploadCorrespondences(const FaceCorrespondences& c) {
@@ -370,9 +388,10 @@ VulkanBackend::GridSnapshot VulkanBackend::readGrid() {
   const auto started = Clock::now();
   if (vertexCount_ == 0) throw std::logic_error("VulkanBackend::readGrid before bind");
   if (grid_.applyGrowth()) gridStale_ = true;
+  if (gridSlack_ > 0.0f) gridStale_ = true;  // the snapshot is the grid of the current positions
   sequence_.begin();
   recordPositionUploads();
-  if (gridStale_) grid_.recordPreparation(sequence_);
+  if (gridNeedsRebuild()) grid_.recordPreparation(sequence_);
   recordPositionScatter();
   gridRebuilt_ = false;
   recordGridRebuildIfStale();

@@ -76,6 +76,9 @@ class VulkanBackend final : public FitBackend {
   void recordGridRebuildIfStale();
   void submit(const char* job, std::chrono::steady_clock::time_point started);
   void markChanged(std::uint32_t vertex, const glm::vec3& position);
+  // The grid stays valid while vertices move less than a few cells (see winner_search.comp).
+  void noteMoved(std::uint32_t vertex, const glm::vec3& position);
+  bool gridNeedsRebuild() const;
 
   engine::ComputeDevice device_;
   KernelSet kernels_;
@@ -117,6 +120,10 @@ class VulkanBackend final : public FitBackend {
   std::uint32_t scatterCount_ = 0;  // changed vertices uploaded, to scatter in this sequence
   bool fullUploadPending_ = false, gridStale_ = true, gridRebuilt_ = false;
   GridLayoutData lastLayout_{};
+  // The positions the device grid was built on, and the largest distance any vertex has moved
+  // from them since (never lowered between rebuilds, so always an upper bound).
+  std::vector<glm::vec3> gridPositions_;
+  float gridSlack_ = 0.0f;
   // The correspondences the device holds (uploaded only when they differ).
   bool correspondencesValid_ = false;
   std::vector<std::uint32_t> uploadedPointStart_;

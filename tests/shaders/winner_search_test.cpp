@@ -154,3 +154,43 @@ TEST_CASE("winner_search: identical winners above 65,536 vertices (lavapipe's lo
   }
   requireNoValidationMessages(*gpu);
 }
+
+TEST_CASE("winner_search: a grid kept across small moves still gives the exact winners", "[shaders][winner_search]") {
+  // Between rebuilds the search widens its pruning bounds by the largest move since the grid
+  // was built; the winners must stay those of the CPU's fresh grid, batch after batch.
+  const TestMesh sphere = sphereMesh(4);
+  std::vector<glm::vec3> positions = sphere.mesh.positions;
+  CpuBackend cpu(2);
+  cpu.bind(*sphere.topology, sphere.mesh.triangles, positions);
+  auto gpu = validatedBackend();
+  gpu->bind(*sphere.topology, sphere.mesh.triangles, positions);
+  Random random(23);
+  const int batches = 12;
+  std::size_t compared = 0;
+  for (int b = 0; b < batches; ++b) {
+    // A few hundred vertices move by up to about a cell (the mean edge is about 0.04).
+    std::vector<std::uint32_t> moved;
+    std::vector<glm::vec3> to;
+    for (int k = 0; k < 300; ++k) {
+      const std::uint32_t v = std::uint32_t(random.uniform() * double(positions.size() - 1));
+      positions[v] += 0.03f * randomInBox(random);
+      moved.push_back(v);
+      to.push_back(positions[v]);
+    }
+    cpu.setPositions(moved, to);
+    gpu->setPositions(moved, to);
+    const auto queries = randomQueries(random, 2000);
+    for (const float zeta : {0.0f, 0.02f, std::numeric_limits<float>::infinity()}) {
+      std::vector<std::int32_t> expected(queries.size()), actual(queries.size());
+      cpu.findWinners(queries, zeta, expected);
+      gpu->findWinners(queries, zeta, actual);
+      INFO("batch " << b << ", zeta " << zeta);
+      CHECK(mismatches(expected, actual) == 0);
+      compared += queries.size();
+    }
+  }
+  CHECK(compared == std::size_t(batches) * 3 * 2000);
+  // The grid was reused: far fewer rebuilds than searches.
+  CHECK(gpu->statistics().gridRebuilds < std::size_t(batches));
+  requireNoValidationMessages(*gpu);
+}
