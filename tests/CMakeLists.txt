@@ -20,8 +20,19 @@ function(sdm_test_module name folder)
     SDM_NODE_PATH="${SDM_NODE_EXECUTABLE}")
   add_dependencies(${name} sdm)
   sdm_set_warnings(${name})
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/")
+  if(SDM_SANITIZE AND folder IN_LIST SDM_VULKAN_TEST_FOLDERS)
+    # LeakSanitizer cannot name the Mesa driver's own allocations once the Vulkan loader has
+    # unloaded it at exit ("<unknown module>"), so it would fail every process that opened a
+    # device. Leak checking stays on for all the other test binaries; ASan and UBSan stay on here.
+    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/"
+                         PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  else()
+    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/")
+  endif()
 endfunction()
+
+# The test folders whose binaries (or the sdm commands they run) open a Vulkan device.
+set(SDM_VULKAN_TEST_FOLDERS shaders vulkan render)
 
 find_program(SDM_NODE_EXECUTABLE node REQUIRED)
 

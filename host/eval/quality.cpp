@@ -7,7 +7,7 @@
 
 #include "eval/face_orientation.h"
 #include "eval/paper_error.h"
-#include "eval/self_intersection.h"
+#include "geometry/self_intersection.h"
 #include "eval/surface_sampling.h"
 #include "geometry/triangle_scene.h"
 

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "param/star_shape.h"
+#include "fit/flip_repair.h"
 #include "fit/surface_untangler.h"
 #include "param/lifted_relaxation.h"
 #include "param/progressive_embedding.h"
@@ -236,6 +237,14 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   }
   liftAll(atlas, mesh);
   result.report["feature_rounds"] = featureRounds;
+  if (options.flipRepairRounds > 0) {
+    // Faces that still come out flipped or intersecting: their vertices move on the sphere (faces
+    // kept positive) to where the faces around them agree with the target and cross no other.
+    const FlipRepairResult repaired = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds);
+    result.report["flip_repair"] = {{"flipped_before", repaired.flippedBefore}, {"flipped_after", repaired.flippedAfter},
+                                    {"intersecting_before", repaired.intersectingBefore},
+                                    {"intersecting_after", repaired.intersectingAfter}, {"moves", repaired.moves}, {"rounds", repaired.rounds}, {"seconds", repaired.seconds}};
+  }
   progress.done("relaxing");
   result.report["relax"] = {{"sweeps", relaxed.sweeps},
                             {"inverted_on_sphere", relaxed.invertedOnSphere},

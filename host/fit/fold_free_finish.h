@@ -39,6 +39,7 @@ struct FinishOptions {
   double pull = 1.0;
   double lambda = 1.0;
   int surfaceSweeps = 0;     // local repairs on the target at the end (0: none)
+  int flipRepairRounds = 40; // passes over the vertices of faces still flipped or intersecting after the lift (0: none); it stops early once a pass moves nothing
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
 };
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "eval/quality.h"
-#include "eval/self_intersection.h"
+#include "geometry/self_intersection.h"
 #include "io/mesh_io.h"
 #include "mesh/weld.h"
 #include "support/test_support.h"

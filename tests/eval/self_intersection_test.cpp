@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "core/random.h"
-#include "eval/self_intersection.h"
-#include "eval/triangle_intersection.h"
+#include "geometry/self_intersection.h"
+#include "geometry/triangle_intersection.h"
 #include "primitives/primitives.h"
 
 using namespace sdm;

@@ -1,7 +1,7 @@
 // trianglesIntersect() on constructed pairs whose answer is known by construction.
 #include <catch2/catch.hpp>
 
-#include "eval/triangle_intersection.h"
+#include "geometry/triangle_intersection.h"
 
 using sdm::trianglesIntersect;
 using V = glm::dvec3;

@@ -1,4 +1,4 @@
-#include "eval/self_intersection.h"
+#include "geometry/self_intersection.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -8,7 +8,7 @@
 
 #include <algorithm>
 
-#include "eval/triangle_intersection.h"
+#include "geometry/triangle_intersection.h"
 
 namespace sdm {
 namespace {

@@ -1,4 +1,4 @@
-#include "eval/triangle_intersection.h"
+#include "geometry/triangle_intersection.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>

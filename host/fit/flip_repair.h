@@ -1,0 +1,30 @@
+#pragma once
+// The last step of the fold-free finish: faces that come out flipped after the lift (their
+// normal against the target's normal at the target point closest to their centre) or that
+// intersect other faces - what `sdm eval` counts - get their vertices moved on the sphere,
+// within the star where every face around the vertex stays positive, so the fit stays
+// one-to-one, to wherever the faces around the vertex agree best with the target's normals and
+// cross the fewest other faces.
+#include <cstdint>
+#include <span>
+
+#include "fit/target_surface.h"
+#include "geometry/mesh_topology.h"
+#include "param/lifted_relaxation.h"
+#include "param/spherical_atlas.h"
+
+namespace sdm {
+
+struct FlipRepairResult {
+  std::size_t flippedBefore = 0, flippedAfter = 0;
+  std::size_t intersectingBefore = 0, intersectingAfter = 0;  // self-intersecting face pairs
+  std::size_t moves = 0;
+  int rounds = 0;
+  double seconds = 0.0;
+};
+
+/// Up to `rounds` passes over the vertices of flipped and intersecting faces (vertices with `fixed` set stay).
+FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
+                             const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds);
+
+}  // namespace sdm
