@@ -21,17 +21,31 @@ using glm::dvec3;
 // about 84 degrees of the target's counts a little, a flipped one at least 1.
 constexpr double kMargin = 0.1;
 
-// How badly face f disagrees with the target, as `sdm eval` measures it on float positions.
-double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
-  const glm::vec3 n = glm::cross(b - a, c - a);
-  const float length = glm::length(n);
-  const TargetPoint closest = target.closest((a + b + c) / 3.0f);
-  if (!(length > 0.0f)) return 1.0 + kMargin;
-  const double cosine = double(glm::dot(n / length, closest.normal));
-  return cosine > 0.0 ? std::max(0.0, kMargin - cosine) : 1.0 + kMargin - cosine;
+// Twice the area over the longest edge squared: `sdm eval` calls a face degenerate below 1e-6.
+// Slivers below kThin count as a little bad, so that no move turns a flipped face into one.
+constexpr double kDegenerate = 1e-6, kThin = 1e-3;
+
+double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::dvec3 da(a), db(b), dc(c);
+  const double twiceArea = glm::length(glm::cross(db - da, dc - da));
+  const double longest = std::max({glm::length(db - da), glm::length(dc - db), glm::length(da - dc)});
+  return longest > 0.0 ? twiceArea / (longest * longest) : 0.0;
 }
 
-bool isFlipped(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
+// How badly a face disagrees with the target, as `sdm eval` measures it on float positions.
+double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
+  const double q = thinness(a, b, c);
+  if (!(q > kDegenerate)) return 1.0 + kMargin;
+  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+  const TargetPoint closest = target.closest((a + b + c) / 3.0f);
+  const double cosine = double(glm::dot(n, closest.normal));
+  const double sliver = q < kThin ? 0.5 * (kThin - q) / kThin : 0.0;
+  return sliver + (cosine > 0.0 ? std::max(0.0, kMargin - cosine) : 1.0 + kMargin - cosine);
+}
+
+// Flipped or degenerate as `sdm eval` counts them.
+bool isBad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
+  if (!(thinness(a, b, c) > kDegenerate)) return true;
   const glm::vec3 n = glm::cross(b - a, c - a);
   return !(glm::dot(n, target.closest((a + b + c) / 3.0f).normal) > 0.0f);
 }
@@ -157,7 +171,7 @@ std::vector<std::uint32_t> flippedFaceList(std::span<const glm::uvec3> triangles
   std::vector<std::uint8_t> flipped(triangles.size(), 0);
   tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
     const glm::uvec3 t = triangles[f];
-    flipped[f] = isFlipped(glm::vec3(mesh.surface[t.x]), glm::vec3(mesh.surface[t.y]), glm::vec3(mesh.surface[t.z]), target);
+    flipped[f] = isBad(glm::vec3(mesh.surface[t.x]), glm::vec3(mesh.surface[t.y]), glm::vec3(mesh.surface[t.z]), target);
   });
   std::vector<std::uint32_t> list;
   for (std::uint32_t f = 0; f < triangles.size(); ++f)

@@ -16,7 +16,7 @@
 namespace sdm {
 
 struct FlipRepairResult {
-  std::size_t flippedBefore = 0, flippedAfter = 0;
+  std::size_t flippedBefore = 0, flippedAfter = 0;  // flipped or degenerate faces
   std::size_t intersectingBefore = 0, intersectingAfter = 0;  // self-intersecting face pairs
   std::size_t moves = 0;
   int rounds = 0;
