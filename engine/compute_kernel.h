@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "storage_buffer_set.h"
+
 namespace sdm::engine {
 
 class ComputeDevice;
@@ -59,21 +61,16 @@ class ComputeKernel {
 class KernelBindings {
  public:
   KernelBindings(ComputeDevice& device, const ComputeKernel& kernel);
-  ~KernelBindings();
-  KernelBindings(const KernelBindings&) = delete;
-  KernelBindings& operator=(const KernelBindings&) = delete;
 
   /// Points bindings 0..n-1 at these buffers. Call it before recording a dispatch, after any
   /// buffer may have grown; never while a submission that uses the set is running.
-  void bind(std::initializer_list<const DeviceBuffer*> buffers);
+  void bind(std::initializer_list<const DeviceBuffer*> buffers) { set_.bind(buffers); }
   const ComputeKernel& kernel() const { return kernel_; }
-  VkDescriptorSet set() const { return set_; }
+  VkDescriptorSet set() const { return set_.handle(); }
 
  private:
-  ComputeDevice& device_;
   const ComputeKernel& kernel_;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  StorageBufferSet set_;
 };
 
 }  // namespace sdm::engine

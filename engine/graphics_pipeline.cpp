@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "compute_device.h"
-#include "device_buffer.h"
 #include "offscreen_target.h"
 #include "vk_check.h"
 
@@ -13,15 +12,6 @@ namespace sdm::engine {
 namespace {
 
 constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-
-VkShaderModule makeModule(VkDevice device, std::span<const std::uint32_t> spirv) {
-  auto info = vkStruct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
-  info.codeSize = spirv.size_bytes();
-  info.pCode = spirv.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  SDM_VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
-  return module;
-}
 
 }  // namespace
 
@@ -35,27 +25,14 @@ GraphicsPipeline::GraphicsPipeline(ComputeDevice& device, const OffscreenTarget&
   if (colour == source.fragmentSpirv.empty())
     throw std::invalid_argument("pipeline " + name_ + ": a fragment shader is needed exactly when the target has colour");
 
-  std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount_);
-  for (std::uint32_t b = 0; b < bufferCount_; ++b)
-    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr};
-  auto setInfo = vkStruct<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
-  setInfo.bindingCount = bufferCount_;
-  setInfo.pBindings = bindings.data();
-  SDM_VK_CHECK(vkCreateDescriptorSetLayout(device_.handle(), &setInfo, nullptr, &setLayout_));
+  setLayout_ = createStorageBufferSetLayout(device_.handle(), bufferCount_, VK_SHADER_STAGE_VERTEX_BIT);
+  layout_ = createPipelineLayout(device_.handle(), setLayout_, kPushStages, pushConstantBytes_);
 
-  const VkPushConstantRange range{kPushStages, 0, pushConstantBytes_};
-  auto layoutInfo = vkStruct<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
-  layoutInfo.setLayoutCount = 1;
-  layoutInfo.pSetLayouts = &setLayout_;
-  layoutInfo.pushConstantRangeCount = pushConstantBytes_ > 0 ? 1 : 0;
-  layoutInfo.pPushConstantRanges = &range;
-  SDM_VK_CHECK(vkCreatePipelineLayout(device_.handle(), &layoutInfo, nullptr, &layout_));
-
-  const VkShaderModule vertex = makeModule(device_.handle(), source.vertexSpirv);
+  const VkShaderModule vertex = createShaderModule(device_.handle(), source.vertexSpirv);
   VkShaderModule fragment = VK_NULL_HANDLE;
   if (colour) {
     try {
-      fragment = makeModule(device_.handle(), source.fragmentSpirv);
+      fragment = createShaderModule(device_.handle(), source.fragmentSpirv);
     } catch (...) {
       vkDestroyShaderModule(device_.handle(), vertex, nullptr);
       throw;
@@ -149,47 +126,7 @@ void GraphicsPipeline::draw(VkCommandBuffer commands, const OffscreenTarget& tar
   if (vertexCount > 0) vkCmdDraw(commands, vertexCount, 1, 0, 0);
 }
 
-GraphicsPipeline::Bindings::Bindings(ComputeDevice& device, const GraphicsPipeline& pipeline) : device_(device), pipeline_(pipeline) {
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, std::max(pipeline.bufferCount(), 1u)};
-  auto poolInfo = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
-  poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 1;
-  poolInfo.pPoolSizes = &size;
-  SDM_VK_CHECK(vkCreateDescriptorPool(device_.handle(), &poolInfo, nullptr, &pool_));
-  const VkDescriptorSetLayout layout = pipeline.setLayout();
-  auto allocation = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
-  allocation.descriptorPool = pool_;
-  allocation.descriptorSetCount = 1;
-  allocation.pSetLayouts = &layout;
-  const VkResult result = vkAllocateDescriptorSets(device_.handle(), &allocation, &set_);
-  if (result != VK_SUCCESS) {
-    vkDestroyDescriptorPool(device_.handle(), pool_, nullptr);
-    SDM_VK_CHECK(result);
-  }
-}
-
-GraphicsPipeline::Bindings::~Bindings() {
-  if (device_.abandoned()) return;
-  vkDestroyDescriptorPool(device_.handle(), pool_, nullptr);
-}
-
-void GraphicsPipeline::Bindings::bind(std::initializer_list<const DeviceBuffer*> buffers) {
-  if (buffers.size() != pipeline_.bufferCount())
-    throw std::logic_error("pipeline " + pipeline_.name() + " takes " + std::to_string(pipeline_.bufferCount()) +
-                           " buffers, not " + std::to_string(buffers.size()));
-  std::vector<VkDescriptorBufferInfo> infos;
-  infos.reserve(buffers.size());
-  for (const DeviceBuffer* b : buffers) infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
-  std::vector<VkWriteDescriptorSet> writes(buffers.size());
-  for (std::uint32_t i = 0; i < writes.size(); ++i) {
-    writes[i] = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-    writes[i].dstSet = set_;
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  vkUpdateDescriptorSets(device_.handle(), std::uint32_t(writes.size()), writes.data(), 0, nullptr);
-}
+GraphicsPipeline::Bindings::Bindings(ComputeDevice& device, const GraphicsPipeline& pipeline)
+    : pipeline_(pipeline), set_(device, pipeline.setLayout(), pipeline.bufferCount(), "pipeline " + pipeline.name()) {}
 
 }  // namespace sdm::engine

@@ -13,6 +13,8 @@
 #include <span>
 #include <string>
 
+#include "storage_buffer_set.h"
+
 namespace sdm::engine {
 
 class ComputeDevice;
@@ -60,20 +62,15 @@ class GraphicsPipeline {
 class GraphicsPipeline::Bindings {
  public:
   Bindings(ComputeDevice& device, const GraphicsPipeline& pipeline);
-  ~Bindings();
-  Bindings(const Bindings&) = delete;
-  Bindings& operator=(const Bindings&) = delete;
 
   /// Points bindings 0..n-1 at these buffers; never while a submission that uses the set runs.
-  void bind(std::initializer_list<const DeviceBuffer*> buffers);
+  void bind(std::initializer_list<const DeviceBuffer*> buffers) { set_.bind(buffers); }
   const GraphicsPipeline& pipeline() const { return pipeline_; }
-  VkDescriptorSet set() const { return set_; }
+  VkDescriptorSet set() const { return set_.handle(); }
 
  private:
-  ComputeDevice& device_;
   const GraphicsPipeline& pipeline_;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  StorageBufferSet set_;
 };
 
 }  // namespace sdm::engine
