@@ -279,11 +279,9 @@ void VulkanBackend::applyNeighbourhoodUpdates(const NeighbourhoodBatch& batch, s
                 &accumulators_.buffer(), &moved_.buffer()});
   scatterMoved_.bind({&touched_.buffer(), &moved_.buffer(), &anchored_.buffer(), &positions_.buffer()});
   sequence_.startTimer("updates");
-  for (std::uint32_t pass = 0; pass < passes; ++pass) {
-    if (pass > 0) sequence_.barrier(Hazard::ComputeWriteComputeRead);  // this pass continues the last one's sums
-    const NeighbourhoodUpdatePush push{touched, batch.alpha, pass * chunk, pass == 0, pass + 1 == passes};
-    sequence_.dispatch(update_, push, touched);
-  }
+  recordPasses(update_, passes, touched, [&](std::uint32_t pass) {
+    return NeighbourhoodUpdatePush{touched, batch.alpha, pass * chunk, pass == 0, pass + 1 == passes};
+  });
   // The scatter reads `moved` (written above) and overwrites positions the update read.
   sequence_.barrier(Hazard::ComputeWriteComputeRead);
   sequence_.dispatch(scatterMoved_, ScatterPositionsPush{touched, 1}, touched);
@@ -328,10 +326,8 @@ void VulkanBackend::faceErrors(const FaceCorrespondences& correspondences, std::
   recordPositionScatter();
   faceError_.bind({&positions_.buffer(), &triangles_.buffer(), &pointStart_.buffer(), &points_.buffer(), &faceSums_.buffer()});
   sequence_.startTimer("face_errors");
-  for (std::uint32_t pass = 0; pass < passes; ++pass) {
-    if (pass > 0) sequence_.barrier(Hazard::ComputeWriteComputeRead);  // this pass adds to the last one's sums
-    sequence_.dispatch(faceError_, FaceErrorPush{faceCount_, pass * chunk, pass == 0}, faceCount_);
-  }
+  recordPasses(faceError_, passes, faceCount_,
+               [&](std::uint32_t pass) { return FaceErrorPush{faceCount_, pass * chunk, pass == 0}; });
   sequence_.stopTimer();
   sequence_.download(faceSums_.buffer(), faceSums_.bytes(faceCount_));
   submit("face_errors", started);
@@ -374,10 +370,8 @@ void VulkanBackend::candidateEnergies(const FaceCorrespondences& correspondences
                          &pointStart_.buffer(), &points_.buffer(), &candidateVertex_.buffer(),
                          &candidatePositions_.buffer(), &energies_.buffer()});
   sequence_.startTimer("energies");
-  for (std::uint32_t pass = 0; pass < passes; ++pass) {
-    if (pass > 0) sequence_.barrier(Hazard::ComputeWriteComputeRead);  // this pass adds to the last one's sums
-    sequence_.dispatch(candidateEnergy_, CandidateEnergyPush{count, pass * chunk, pass == 0}, count);
-  }
+  recordPasses(candidateEnergy_, passes, count,
+               [&](std::uint32_t pass) { return CandidateEnergyPush{count, pass * chunk, pass == 0}; });
   sequence_.stopTimer();
   sequence_.download(energies_.buffer(), energies_.bytes(count));
   submit("energies", started);

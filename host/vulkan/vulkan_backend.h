@@ -76,6 +76,15 @@ class VulkanBackend final : public FitBackend {
   void recordGridRebuildIfStale();
   void submit(const char* job, std::chrono::steady_clock::time_point started);
   void markChanged(std::uint32_t vertex, const glm::vec3& position);
+  // Records `passes` dispatches over `invocations`, each adding to the sums the one before left
+  // (pushFor(pass) gives its push constants): how lists longer than one CHUNK are summed.
+  template <class PushFor>
+  void recordPasses(engine::KernelBindings& bindings, std::uint32_t passes, std::uint32_t invocations, PushFor pushFor) {
+    for (std::uint32_t pass = 0; pass < passes; ++pass) {
+      if (pass > 0) sequence_.barrier(engine::Hazard::ComputeWriteComputeRead);  // this pass continues the last one's sums
+      sequence_.dispatch(bindings, pushFor(pass), invocations);
+    }
+  }
   // The grid stays valid while vertices move less than a few cells (see winner_search.comp).
   void noteMoved(std::uint32_t vertex, const glm::vec3& position);
   bool gridNeedsRebuild() const;
