@@ -1,0 +1,76 @@
+#pragma once
+// One template vertex of a lifted fit, moved on the sphere within its star (every face around it
+// stays positive there, so the fit stays one-to-one), and measured on the target the way
+// `sdm eval` measures it: faces flipped against the target's normals, degenerate or sliver faces,
+// and faces crossing others. The finish's repairs (flip_repair.h, coverage_repair.h) decide which
+// moves to keep.
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "fit/target_surface.h"
+#include "geometry/mesh_topology.h"
+#include "geometry/triangle_scene.h"
+#include "param/lifted_relaxation.h"
+#include "param/spherical_atlas.h"
+
+namespace sdm {
+
+/// Flipped or degenerate as `sdm eval` counts them.
+bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target);
+
+/// The faces (ascending) that `sdm eval` counts as flipped or degenerate.
+std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> triangles, const LiftedMesh& mesh,
+                                                    const TargetSurface& target);
+
+class StarMover {
+ public:
+  StarMover(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
+            const TargetSurface& target, LiftedMesh& mesh)
+      : atlas_(atlas), topology_(topology), triangles_(triangles), target_(target), mesh_(mesh) {}
+
+  /// The template as it was when `scene` was last updated, for finding faces near a moved one;
+  /// `moved` bounds how far any vertex has moved since (so no near face is missed). Without a
+  /// scene, crossings are not counted.
+  void useScene(const TriangleScene* scene, float moved) {
+    scene_ = scene;
+    movedSince_ = moved;
+  }
+
+  /// Flipped-face badness of v's faces with v at `moved` (0 when all agree with the target with
+  /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`.
+  double badnessAround(std::uint32_t v, const glm::vec3& moved,
+                       double bound = std::numeric_limits<double>::infinity()) const;
+
+  /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of
+  /// each edge of the ring, toward the ring's centre (the positivity test refuses what leaves it).
+  std::vector<glm::dvec3> starCandidates(std::uint32_t v) const;
+
+  /// Whether every face around v stays clearly positive on the sphere with v at y.
+  bool positiveAround(std::uint32_t v, const glm::dvec3& y) const;
+
+  /// v's place on the target when it moves to sphere point y.
+  AtlasPoint locate(std::uint32_t v, const glm::dvec3& y) const { return atlas_.locate(y, mesh_.at[v].face); }
+  glm::vec3 lift(const AtlasPoint& at) const { return glm::vec3(atlas_.lift(at)); }
+
+  /// Commits the move of v to sphere point y, found at `at`.
+  void moveTo(std::uint32_t v, const glm::dvec3& y, const AtlasPoint& at);
+
+ private:
+  glm::vec3 at(std::uint32_t u, std::uint32_t v, const glm::vec3& moved) const {
+    return u == v ? moved : glm::vec3(mesh_.surface[u]);
+  }
+  std::size_t intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const;
+
+  const SphericalAtlas& atlas_;
+  const MeshTopology& topology_;
+  std::span<const glm::uvec3> triangles_;
+  const TargetSurface& target_;
+  LiftedMesh& mesh_;
+  const TriangleScene* scene_ = nullptr;
+  float movedSince_ = 0.0f;
+  mutable std::vector<std::uint32_t> seen_;
+};
+
+}  // namespace sdm
