@@ -8,7 +8,7 @@
 #include "eval/face_orientation.h"
 #include "eval/paper_error.h"
 #include "geometry/self_intersection.h"
-#include "eval/surface_sampling.h"
+#include "geometry/surface_sampling.h"
 #include "geometry/triangle_scene.h"
 
 namespace sdm {

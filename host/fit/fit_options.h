@@ -60,6 +60,7 @@ struct FitOptions {
   int finishPullSweeps = -1; // -1 = automatic
   double finishLambda = 1.0;
   double finishSphereEta = -1.0;  // selections of the learning on the sphere per vertex; -1 = automatic
+  int finishCoverageRounds = 10;  // passes of the coverage repair after the lift (0: none)
 
   bool verbose = false;
 };

@@ -209,6 +209,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     finishOptions.sphereEta = options.finishSphereEta >= 0.0 ? options.finishSphereEta
                                                              : (options.density == DensityMode::Curvature ? 4.0 : 0.0);
     finishOptions.seed = options.seed;
+    finishOptions.coverageRepairRounds = options.finishCoverageRounds;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;
@@ -220,6 +221,12 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     state.positions = std::move(finished.positions);
     phases["finish"] = secondsSince(finishStarted);
     report["finish"] = finished.report;
+    report["finish"]["parameters"] = {{"sweeps", finishOptions.sweeps},
+                                      {"pull_sweeps", finishOptions.pullSweeps},
+                                      {"lambda", finishOptions.lambda},
+                                      {"sphere_eta", finishOptions.sphereEta},
+                                      {"flip_repair_rounds", finishOptions.flipRepairRounds},
+                                      {"coverage_repair_rounds", finishOptions.coverageRepairRounds}};
     std::fill(state.anchored.begin(), state.anchored.end(), std::uint8_t(1));
   } else if (options.method == FitMethod::Sdm) {
     // A point cloud has no faces to map onto the sphere: untangle on its local planes instead.

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <utility>
 
 #include "param/star_shape.h"
+#include "fit/coverage_repair.h"
 #include "fit/flip_repair.h"
 #include "fit/surface_untangler.h"
 #include "param/lifted_relaxation.h"
@@ -237,14 +239,36 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   }
   liftAll(atlas, mesh);
   result.report["feature_rounds"] = featureRounds;
-  if (options.flipRepairRounds > 0) {
-    // Faces that still come out flipped or intersecting: their vertices move on the sphere (faces
-    // kept positive) to where the faces around them agree with the target and cross no other.
-    const FlipRepairResult repaired = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds);
-    result.report["flip_repair"] = {{"flipped_before", repaired.flippedBefore}, {"flipped_after", repaired.flippedAfter},
-                                    {"intersecting_before", repaired.intersectingBefore},
-                                    {"intersecting_after", repaired.intersectingAfter}, {"moves", repaired.moves}, {"rounds", repaired.rounds}, {"seconds", repaired.seconds}};
+  // Repairs after the lift. Faces still flipped or intersecting: their vertices move on the
+  // sphere (faces kept positive) to where the faces around them agree with the target and cross
+  // no other. Parts of the target that no face comes near (tips of thin parts) and faces that
+  // stand off it: the vertices around them move to close the gap, no face getting more flipped
+  // or crossing more. The flip repair then looks again where those moves opened room.
+  FlipRepairResult flips;
+  bool firstFlipPass = true;
+  auto repairFlipsOnce = [&] {
+    const FlipRepairResult pass = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds);
+    if (std::exchange(firstFlipPass, false))
+      flips.flippedBefore = pass.flippedBefore, flips.intersectingBefore = pass.intersectingBefore;
+    flips.flippedAfter = pass.flippedAfter, flips.intersectingAfter = pass.intersectingAfter;
+    flips.moves += pass.moves, flips.rounds += pass.rounds, flips.seconds += pass.seconds;
+  };
+  if (options.flipRepairRounds > 0) repairFlipsOnce();
+  if (options.coverageRepairRounds > 0) {
+    CoverageRepairOptions coverage;
+    coverage.rounds = options.coverageRepairRounds;
+    coverage.seed = options.seed;
+    const CoverageRepairResult repaired = repairCoverage(atlas, topology, triangles, target, pinned, mesh, coverage);
+    result.report["coverage_repair"] = {{"samples", repaired.samples}, {"uncovered_before", repaired.uncoveredBefore},
+                                        {"uncovered_after", repaired.uncoveredAfter}, {"moves", repaired.moves},
+                                        {"rounds", repaired.rounds}, {"seconds", repaired.seconds}};
+    if (options.flipRepairRounds > 0 && repaired.moves > 0) repairFlipsOnce();
   }
+  if (options.flipRepairRounds > 0)
+    result.report["flip_repair"] = {{"flipped_before", flips.flippedBefore}, {"flipped_after", flips.flippedAfter},
+                                    {"intersecting_before", flips.intersectingBefore},
+                                    {"intersecting_after", flips.intersectingAfter}, {"moves", flips.moves},
+                                    {"rounds", flips.rounds}, {"seconds", flips.seconds}};
   progress.done("relaxing");
   result.report["relax"] = {{"sweeps", relaxed.sweeps},
                             {"inverted_on_sphere", relaxed.invertedOnSphere},

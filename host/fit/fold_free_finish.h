@@ -40,6 +40,7 @@ struct FinishOptions {
   double lambda = 1.0;
   int surfaceSweeps = 0;     // local repairs on the target at the end (0: none)
   int flipRepairRounds = 40; // passes over the vertices of faces still flipped or intersecting after the lift (0: none); it stops early once a pass moves nothing
+  int coverageRepairRounds = 10;  // passes over the vertices around parts of the target left uncovered (0: none)
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
 };
 

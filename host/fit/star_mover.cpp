@@ -77,7 +77,7 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, double 
   return sum;
 }
 
-std::vector<dvec3> StarMover::starCandidates(std::uint32_t v) const {
+std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::initializer_list<double> depths) const {
   const dvec3 from = mesh_.sphere[v];
   dvec3 mean(0.0);
   std::vector<dvec3> candidates;
@@ -85,7 +85,7 @@ std::vector<dvec3> StarMover::starCandidates(std::uint32_t v) const {
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const dvec3 u = mesh_.sphere[ring[i]], w = mesh_.sphere[ring[(i + 1) % ring.size()]];
     mean += u;
-    for (double t : {0.1, 0.25, 0.45, 0.65, 0.85}) {
+    for (double t : depths) {
       candidates.push_back(glm::normalize((1.0 - t) * from + t * u));
       candidates.push_back(glm::normalize((1.0 - t) * from + t * 0.5 * (u + w)));
     }

@@ -5,6 +5,7 @@
 // and faces crossing others. The finish's repairs (flip_repair.h, coverage_repair.h) decide which
 // moves to keep.
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <span>
 #include <vector>
@@ -38,6 +39,9 @@ class StarMover {
     movedSince_ = moved;
   }
 
+  /// How far any vertex has moved since the scene was last updated.
+  float movedSince() const { return movedSince_; }
+
   /// Flipped-face badness of v's faces with v at `moved` (0 when all agree with the target with
   /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`.
   double badnessAround(std::uint32_t v, const glm::vec3& moved,
@@ -45,7 +49,8 @@ class StarMover {
 
   /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of
   /// each edge of the ring, toward the ring's centre (the positivity test refuses what leaves it).
-  std::vector<glm::dvec3> starCandidates(std::uint32_t v) const;
+  /// `depths`: fractions of the way there.
+  std::vector<glm::dvec3> starCandidates(std::uint32_t v, std::initializer_list<double> depths = {0.1, 0.25, 0.45, 0.65, 0.85}) const;
 
   /// Whether every face around v stays clearly positive on the sphere with v at y.
   bool positiveAround(std::uint32_t v, const glm::dvec3& y) const;

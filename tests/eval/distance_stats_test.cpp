@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "eval/distance_stats.h"
-#include "eval/surface_sampling.h"
+#include "geometry/surface_sampling.h"
 
 using namespace sdm;
 

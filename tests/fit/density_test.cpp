@@ -33,6 +33,9 @@ TEST_CASE("curvature density raises the vertex count on a bump", "[fit][density]
   };
   FitOptions uniform;
   FitOptions curvature;
+  // The coverage repair moves vertices onto the bump's tip under either density (it closes gaps,
+  // whatever the density asked for): off, so that the count shows what the density does.
+  uniform.finishCoverageRounds = curvature.finishCoverageRounds = 0;
   curvature.density = DensityMode::Curvature;
   const test::FitRun a = test::runFitJob("sphere:L3", target.string(), uniform);
   const test::FitRun b = test::runFitJob("sphere:L3", target.string(), curvature);

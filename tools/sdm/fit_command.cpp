@@ -67,6 +67,9 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
   command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy");
   command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere");
+  command->add_option("--finish-coverage-rounds", f.finishCoverageRounds,
+                      "Passes of the repair that closes gaps between the fit and the target (0: none; default 10)")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--write-target", o->writeTarget, "Also write the target as placed (primitives: the tessellation used)");
   command->add_option("--preview", o->preview, "Write a PNG: the template as placed | the fit | the fit coloured by error");
   command->add_option("--progress", o->progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");

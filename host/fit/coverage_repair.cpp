@@ -1,0 +1,306 @@
+#include "fit/coverage_repair.h"
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "fit/star_mover.h"
+#include "geometry/surface_sampling.h"
+#include "geometry/triangle_geometry.h"
+#include "geometry/triangle_scene.h"
+#include "param/progressive_embedding.h"
+
+namespace sdm {
+namespace {
+
+using glm::dvec3;
+
+double orientation(const dvec3& a, const dvec3& b, const dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
+
+// Target samples, where they lie on the target's sphere, and which template face's spherical
+// triangle holds each: the part of the target that face stands for.
+class SampleAssignment {
+ public:
+  SampleAssignment(const SphericalAtlas& atlas, const TargetSurface& target, std::span<const glm::uvec3> triangles,
+                   const LiftedMesh& mesh, std::size_t randomCount, std::uint64_t seed)
+      : triangles_(triangles), mesh_(mesh), samples_(target.positions().begin(), target.positions().end()) {
+    // The target's vertices (the tips of thin parts are often vertices) and random points.
+    const auto random = sampleSurface(target.positions(), target.triangles(), randomCount, seed);
+    samples_.insert(samples_.end(), random.begin(), random.end());
+    sphere_.resize(samples_.size());
+    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t s) {
+      const TargetPoint p = target.closest(samples_[s]);
+      sphere_[s] = atlas.toSphere(p.face, dvec3(p.bary));
+    });
+    std::vector<glm::vec3> onSphere(mesh.sphere.begin(), mesh.sphere.end());
+    const TriangleScene sphereScene(onSphere, triangles);
+    std::vector<std::uint32_t> face(samples_.size());
+    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t s) {
+      const RayHit hit = sphereScene.intersect(glm::vec3(0.0f), glm::vec3(sphere_[s]), 0.0f, 4.0f);
+      face[s] = hit.valid ? hit.face : sphereScene.closestPoint(glm::vec3(sphere_[s])).face;
+    });
+    samplesOf_.resize(triangles.size());
+    for (std::uint32_t s = 0; s < samples_.size(); ++s) samplesOf_[face[s]].push_back(s);
+  }
+
+  std::span<const glm::vec3> points() const { return samples_; }
+  const glm::vec3& point(std::uint32_t s) const { return samples_[s]; }
+  const dvec3& sphere(std::uint32_t s) const { return sphere_[s]; }
+  std::span<const std::uint32_t> samplesOf(std::uint32_t face) const { return samplesOf_[face]; }
+
+  /// After a vertex moved: its star covers the same part of the sphere, but its faces share it
+  /// out anew.
+  void reassign(std::span<const std::uint32_t> star) {
+    gathered_.clear();
+    for (std::uint32_t f : star) {
+      gathered_.insert(gathered_.end(), samplesOf_[f].begin(), samplesOf_[f].end());
+      samplesOf_[f].clear();
+    }
+    for (std::uint32_t s : gathered_) {
+      std::uint32_t best = star.front();
+      double bestInside = -std::numeric_limits<double>::infinity();
+      for (std::uint32_t f : star) {
+        const glm::uvec3 t = triangles_[f];
+        const dvec3 a = mesh_.sphere[t.x], b = mesh_.sphere[t.y], c = mesh_.sphere[t.z];
+        const double inside = std::min({orientation(sphere_[s], b, c), orientation(a, sphere_[s], c), orientation(a, b, sphere_[s])});
+        if (inside > bestInside) bestInside = inside, best = f;
+      }
+      samplesOf_[best].push_back(s);
+    }
+  }
+
+ private:
+  std::span<const glm::uvec3> triangles_;
+  const LiftedMesh& mesh_;
+  std::vector<glm::vec3> samples_;
+  std::vector<dvec3> sphere_;
+  std::vector<std::vector<std::uint32_t>> samplesOf_;
+  std::vector<std::uint32_t> gathered_;
+};
+
+// The points of a face where its distance to the target is measured: its centre and three
+// points halfway from there to the corners.
+constexpr int kFacePoints = 4;
+constexpr glm::vec3 kFaceBary[kFacePoints] = {{1.0f / 3, 1.0f / 3, 1.0f / 3}, {2.0f / 3, 1.0f / 6, 1.0f / 6},
+                                              {1.0f / 6, 2.0f / 3, 1.0f / 6}, {1.0f / 6, 1.0f / 6, 2.0f / 3}};
+
+// A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
+double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, double reach,
+                  double cap) {
+  const double share = 0.5 * double(glm::length(glm::cross(b - a, c - a))) / kFacePoints;
+  double sum = 0.0;
+  for (const glm::vec3& w : kFaceBary) {
+    // Most points are near: a small ball first (Embree visits less), then the whole cap.
+    const glm::vec3 p = w.x * a + w.y * b + w.z * c;
+    SurfaceHit hit = target.scene().closestPoint(p, float(4.0 * reach));
+    if (!hit.valid) hit = target.scene().closestPoint(p, float(cap));
+    const float d = hit.distance;
+    if (d > float(reach)) sum += share * (std::min(double(d), cap) - reach);
+  }
+  return sum;
+}
+
+// How far the faces of one star are from the part of the target they stand for, both ways: the
+// summed excess over `reach` of its samples' distance to the nearest of its faces (each sample
+// standing for an equal share of the target's area), and the excess over `faceReach` of its
+// faces' distance to the target (weighted by their area).
+class StarCoverage {
+ public:
+  StarCoverage(const SampleAssignment& samples, const TargetSurface& target, const MeshTopology& topology,
+               std::span<const glm::uvec3> triangles, const LiftedMesh& mesh, double reach, double faceReach)
+      : samples_(samples), target_(target), topology_(topology), triangles_(triangles), mesh_(mesh), reach_(reach),
+        faceReach_(faceReach), cap_(0.05 * target.diagonal()),
+        sampleArea_(double(target.area()) / double(std::max<std::size_t>(samples.points().size(), 1))) {}
+
+  /// Gathers v's samples.
+  void gather(std::uint32_t v) {
+    v_ = v;
+    star_.clear();
+    for (std::uint32_t f : topology_.faces(v))
+      for (std::uint32_t s : samples_.samplesOf(f)) star_.push_back(s);
+  }
+  std::span<const std::uint32_t> samples() const { return star_; }
+
+  double cost(const glm::vec3& moved, double bound = std::numeric_limits<double>::infinity()) const {
+    const auto faces = topology_.faces(v_);
+    double sum = 0.0;
+    for (std::uint32_t f : faces) {
+      const glm::uvec3 t = triangles_[f];
+      if ((sum += faceExcess(corner(t.x, moved), corner(t.y, moved), corner(t.z, moved), target_, faceReach_, cap_)) >= bound)
+        return sum;
+    }
+    const float reach2 = float(reach_ * reach_);
+    for (std::uint32_t s : star_) {
+      const glm::vec3& p = samples_.point(s);
+      float best = std::numeric_limits<float>::infinity();
+      for (std::uint32_t f : faces) {
+        const glm::uvec3 t = triangles_[f];
+        best = std::min(best, closestPointOnTriangle(p, corner(t.x, moved), corner(t.y, moved), corner(t.z, moved)).distanceSquared);
+        if (best <= reach2) break;
+      }
+      if (best > reach2 && (sum += sampleArea_ * (std::sqrt(double(best)) - reach_)) >= bound) return sum;
+    }
+    return sum;
+  }
+
+  /// The distance of one sample to the star with v at `moved`.
+  double distance(std::uint32_t s, const glm::vec3& moved) const {
+    float best = std::numeric_limits<float>::infinity();
+    for (std::uint32_t f : topology_.faces(v_)) {
+      const glm::uvec3 t = triangles_[f];
+      best = std::min(best, closestPointOnTriangle(samples_.point(s), corner(t.x, moved), corner(t.y, moved), corner(t.z, moved)).distanceSquared);
+    }
+    return std::sqrt(double(best));
+  }
+
+ private:
+  glm::vec3 corner(std::uint32_t u, const glm::vec3& moved) const { return u == v_ ? moved : glm::vec3(mesh_.surface[u]); }
+
+  const SampleAssignment& samples_;
+  const TargetSurface& target_;
+  const MeshTopology& topology_;
+  std::span<const glm::uvec3> triangles_;
+  const LiftedMesh& mesh_;
+  double reach_, faceReach_, cap_, sampleArea_;
+  std::uint32_t v_ = 0;
+  std::vector<std::uint32_t> star_;
+};
+
+// Candidates: the star's usual points, and points toward the star's farthest samples.
+std::vector<dvec3> candidatesFor(const StarMover& mover, const StarCoverage& coverage, const SampleAssignment& samples,
+                                 const LiftedMesh& mesh, std::uint32_t v) {
+  std::vector<dvec3> candidates = mover.starCandidates(v, {0.15, 0.4, 0.7});
+  std::vector<std::pair<double, std::uint32_t>> far;
+  const glm::vec3 here(mesh.surface[v]);
+  for (std::uint32_t s : coverage.samples()) far.push_back({coverage.distance(s, here), s});
+  const std::size_t keep = std::min<std::size_t>(far.size(), 4);
+  std::partial_sort(far.begin(), far.begin() + keep, far.end(), std::greater<>());
+  const dvec3 from = mesh.sphere[v];
+  for (std::size_t i = 0; i < keep; ++i)
+    for (double t : {0.35, 0.7, 1.0}) candidates.push_back(glm::normalize((1.0 - t) * from + t * samples.sphere(far[i].second)));
+  return candidates;
+}
+
+// The best candidate that brings the star closer to its samples and leaves its faces no worse.
+bool improve(StarMover& mover, StarCoverage& coverage, SampleAssignment& samples, const LiftedMesh& mesh,
+             const MeshTopology& topology, std::uint32_t v) {
+  coverage.gather(v);
+  const glm::vec3 here(mesh.surface[v]);
+  const double current = coverage.cost(here);
+  if (current <= 0.0) return false;
+  struct Trial {
+    double cost;
+    dvec3 sphere;
+    AtlasPoint at;
+  };
+  std::vector<Trial> trials;
+  for (const dvec3& y : candidatesFor(mover, coverage, samples, mesh, v)) {
+    if (!mover.positiveAround(v, y)) continue;
+    const AtlasPoint at = mover.locate(v, y);
+    const double cost = coverage.cost(mover.lift(at), current);
+    if (cost < current * (1.0 - 1e-6)) trials.push_back({cost, y, at});
+  }
+  if (trials.empty()) return false;
+  std::stable_sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.cost < b.cost; });
+  const double badness = mover.badnessAround(v, here) + 1e-9;
+  for (const Trial& trial : trials)
+    if (mover.badnessAround(v, mover.lift(trial.at), badness) <= badness) {
+      mover.moveTo(v, trial.sphere, trial.at);
+      samples.reassign(topology.faces(v));
+      return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopology& topology,
+                                    std::span<const glm::uvec3> triangles, const TargetSurface& target,
+                                    std::span<const std::uint8_t> fixed, LiftedMesh& mesh,
+                                    const CoverageRepairOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  CoverageRepairResult result;
+  if (options.rounds <= 0 || target.isPointCloud()) return result;
+  SampleAssignment samples(atlas, target, triangles, mesh,
+                           std::size_t(options.samplesPerFace * double(triangles.size())), options.seed);
+  result.samples = samples.points().size();
+  const double reach = options.reachFraction * target.diagonal();
+  StarMover mover(atlas, topology, triangles, target, mesh);
+  const double faceReach = options.faceReachFraction * target.diagonal();
+  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach);
+  std::vector<glm::vec3> positions(mesh.surface.size());
+  auto current = [&] {
+    for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = glm::vec3(mesh.surface[v]);
+    return std::span<const glm::vec3>(positions);
+  };
+  TriangleScene scene(current(), triangles);
+  // The template faces whose samples lie beyond the reach of the whole fit.
+  // Which template faces stand for samples beyond the reach of the whole fit, or lie off the
+  // target themselves; `faces` are the ones to look at again.
+  std::vector<std::uint8_t> far(triangles.size(), 0);
+  auto markFar = [&](std::span<const std::uint32_t> faces) {
+    tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
+      const std::uint32_t f = faces[i];
+      const glm::uvec3 t = triangles[f];
+      far[f] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach, 0.05 * target.diagonal()) > 0.0;
+      for (std::uint32_t s : samples.samplesOf(f))
+        far[f] = far[f] || !scene.closestPoint(samples.point(s), float(reach)).valid;
+    });
+  };
+  auto countUncovered = [&] {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, samples.points().size()), std::size_t(0),
+        [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum) {
+          for (std::size_t s = r.begin(); s < r.end(); ++s) sum += !scene.closestPoint(samples.point(std::uint32_t(s)), float(reach)).valid;
+          return sum;
+        },
+        std::plus<>());
+  };
+  std::vector<std::uint32_t> allFaces(triangles.size());
+  std::iota(allFaces.begin(), allFaces.end(), 0u);
+  markFar(allFaces);
+  result.uncoveredBefore = countUncovered();
+  // A vertex that found no better place is tried again only once a neighbour has moved (its
+  // star's cost depends on nothing else).
+  std::vector<std::uint8_t> unsettled(mesh.sphere.size(), 1);
+  for (; result.rounds < options.rounds; ++result.rounds) {
+    mover.useScene(&scene, 0.0f);
+    // The vertices of far faces and their neighbours, ascending.
+    std::vector<std::uint32_t> vertices;
+    for (std::uint32_t f = 0; f < triangles.size(); ++f)
+      if (far[f])
+        for (int k = 0; k < 3; ++k) {
+          vertices.push_back(triangles[f][k]);
+          for (std::uint32_t u : topology.ring(triangles[f][k])) vertices.push_back(u);
+        }
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    std::vector<std::uint32_t> touched;
+    for (std::uint32_t v : vertices) {
+      if ((!fixed.empty() && fixed[v]) || !unsettled[v]) continue;
+      if (improve(mover, coverage, samples, mesh, topology, v)) {
+        ++result.moves;
+        for (std::uint32_t u : topology.ring(v)) unsettled[u] = 1;
+        for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
+      } else {
+        unsettled[v] = 0;
+      }
+    }
+    if (touched.empty()) break;
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    scene.updatePositions(current());
+    markFar(touched);
+  }
+  result.uncoveredAfter = countUncovered();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace sdm
