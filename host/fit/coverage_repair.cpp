@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "fit/star_mover.h"
 #include "geometry/surface_sampling.h"
@@ -262,9 +261,13 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
         },
         std::plus<>());
   };
-  std::vector<std::uint32_t> allFaces(triangles.size());
-  std::iota(allFaces.begin(), allFaces.end(), 0u);
-  markFar(allFaces);
+  // Faces whose corners are all fixed cannot change: not looked at.
+  std::vector<std::uint32_t> movable;
+  for (std::uint32_t f = 0; f < triangles.size(); ++f) {
+    const glm::uvec3 t = triangles[f];
+    if (fixed.empty() || !fixed[t.x] || !fixed[t.y] || !fixed[t.z]) movable.push_back(f);
+  }
+  markFar(movable);
   result.uncoveredBefore = countUncovered();
   // A vertex that found no better place is tried again only once a neighbour has moved (its
   // star's cost depends on nothing else).

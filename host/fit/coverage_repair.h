@@ -18,7 +18,7 @@ namespace sdm {
 
 struct CoverageRepairOptions {
   int rounds = 10;               // passes over the vertices around uncovered samples (0: none)
-  double samplesPerFace = 8.0;   // target samples per template face (besides the target's vertices)
+  double samplesPerFace = 4.0;   // target samples per template face (besides the target's vertices)
   double reachFraction = 0.007;  // of the target's diagonal: samples farther than this are uncovered
   double faceReachFraction = 0.002;  // of the diagonal: faces farther than this from the target count too
   std::uint64_t seed = 1;

@@ -63,17 +63,41 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
       }
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    std::size_t moved = 0;
+    std::vector<std::uint32_t> touched;  // faces of the vertices that moved
     for (std::uint32_t v : vertices)
-      if ((fixed.empty() || !fixed[v]) && improve(mover, mesh, v)) ++moved;
-    result.moves += moved;
+      if ((fixed.empty() || !fixed[v]) && improve(mover, mesh, v)) {
+        ++result.moves;
+        for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
+      }
+    if (touched.empty()) break;
     scene.updatePositions(current());
-    flipped = flippedOrDegenerateFaces(triangles, mesh, target);
-    crossing = findSelfIntersections(scene);
-    if (moved == 0) break;
+    // Only faces that moved can have changed: they are measured again, the rest kept.
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    std::vector<std::uint8_t> moved(triangles.size(), 0);
+    for (std::uint32_t f : touched) moved[f] = 1;
+    std::vector<std::uint32_t> stillFlipped;
+    for (std::uint32_t f : flipped)
+      if (!moved[f]) stillFlipped.push_back(f);
+    for (std::uint32_t f : touched) {
+      const glm::uvec3 t = triangles[f];
+      if (isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target)) stillFlipped.push_back(f);
+    }
+    std::sort(stillFlipped.begin(), stillFlipped.end());
+    flipped = std::move(stillFlipped);
+    std::vector<FacePair> stillCrossing;
+    for (const FacePair& pair : crossing)
+      if (!moved[pair.first] && !moved[pair.second]) stillCrossing.push_back(pair);
+    for (const FacePair& pair : findSelfIntersections(scene, touched)) stillCrossing.push_back(pair);
+    std::sort(stillCrossing.begin(), stillCrossing.end());
+    crossing = std::move(stillCrossing);
   }
   result.flippedAfter = flipped.size();
   result.intersectingAfter = crossing.size();
+  result.remaining = flipped;
+  for (const auto& [f, g] : crossing) result.remaining.push_back(f), result.remaining.push_back(g);
+  std::sort(result.remaining.begin(), result.remaining.end());
+  result.remaining.erase(std::unique(result.remaining.begin(), result.remaining.end()), result.remaining.end());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

@@ -7,6 +7,7 @@
 // cross the fewest other faces.
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "fit/target_surface.h"
 #include "geometry/mesh_topology.h"
@@ -18,6 +19,7 @@ namespace sdm {
 struct FlipRepairResult {
   std::size_t flippedBefore = 0, flippedAfter = 0;  // flipped or degenerate faces
   std::size_t intersectingBefore = 0, intersectingAfter = 0;  // self-intersecting face pairs
+  std::vector<std::uint32_t> remaining;  // faces still flipped, degenerate or crossing another, ascending
   std::size_t moves = 0;
   int rounds = 0;
   double seconds = 0.0;

@@ -12,6 +12,7 @@
 #include "param/star_shape.h"
 #include "fit/coverage_repair.h"
 #include "fit/flip_repair.h"
+#include "fit/local_refinement.h"
 #include "fit/surface_untangler.h"
 #include "param/lifted_relaxation.h"
 #include "param/progressive_embedding.h"
@@ -251,19 +252,62 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     if (std::exchange(firstFlipPass, false))
       flips.flippedBefore = pass.flippedBefore, flips.intersectingBefore = pass.intersectingBefore;
     flips.flippedAfter = pass.flippedAfter, flips.intersectingAfter = pass.intersectingAfter;
+    flips.remaining = pass.remaining;
     flips.moves += pass.moves, flips.rounds += pass.rounds, flips.seconds += pass.seconds;
   };
+  CoverageRepairResult coverage;
+  bool firstCoveragePass = true;
+  auto repairCoverageOnce = [&](std::span<const std::uint8_t> held) {
+    CoverageRepairOptions coverageOptions;
+    coverageOptions.rounds = options.coverageRepairRounds;
+    coverageOptions.seed = options.seed;
+    const CoverageRepairResult pass = repairCoverage(atlas, topology, triangles, target, held, mesh, coverageOptions);
+    if (std::exchange(firstCoveragePass, false)) coverage.samples = pass.samples, coverage.uncoveredBefore = pass.uncoveredBefore;
+    coverage.uncoveredAfter = pass.uncoveredAfter;
+    coverage.moves += pass.moves, coverage.rounds += pass.rounds, coverage.seconds += pass.seconds;
+    return pass.moves;
+  };
   if (options.flipRepairRounds > 0) repairFlipsOnce();
-  if (options.coverageRepairRounds > 0) {
-    CoverageRepairOptions coverage;
-    coverage.rounds = options.coverageRepairRounds;
-    coverage.seed = options.seed;
-    const CoverageRepairResult repaired = repairCoverage(atlas, topology, triangles, target, pinned, mesh, coverage);
-    result.report["coverage_repair"] = {{"samples", repaired.samples}, {"uncovered_before", repaired.uncoveredBefore},
-                                        {"uncovered_after", repaired.uncoveredAfter}, {"moves", repaired.moves},
-                                        {"rounds", repaired.rounds}, {"seconds", repaired.seconds}};
-    if (options.flipRepairRounds > 0 && repaired.moves > 0) repairFlipsOnce();
+  if (options.coverageRepairRounds > 0 && repairCoverageOnce(pinned) > 0 && options.flipRepairRounds > 0) repairFlipsOnce();
+  // Faces still bad where the template is too coarse for the target: smaller faces around them
+  // (local_refinement.h), tried a few ways; a pass is kept only if it leaves fewer bad faces.
+  int refinePasses = 0, refineKept = 0;
+  std::vector<std::uint8_t> refined(n, 0);  // vertices that kept passes moved
+  const auto refineStarted = Clock::now();
+  if (options.flipRepairRounds > 0) {
+    for (int pass = 0, stale = 0; pass < options.refinePasses && !flips.remaining.empty() && stale < 3; ++pass) {
+      const LiftedMesh before = mesh;
+      const FlipRepairResult kept = flips;
+      LocalRefinement refinement;
+      refinement.rings = 3 + 2 * (pass % 3);
+      refinement.shrink = 0.25 / double(1 + pass % 2);
+      const std::vector<std::uint8_t> region = refineAround(atlas, topology, triangles, referenceFor(mesh), flips.remaining,
+                                                            pinned, refinement, relax, mesh, progress);
+      repairFlipsOnce();
+      ++refinePasses;
+      if (flips.flippedAfter + flips.intersectingAfter < kept.flippedAfter + kept.intersectingAfter) {
+        ++refineKept, stale = 0;
+        for (std::size_t v = 0; v < n; ++v) refined[v] |= region[v];
+      } else {
+        mesh = before;
+        flips.flippedAfter = kept.flippedAfter, flips.intersectingAfter = kept.intersectingAfter;
+        flips.remaining = kept.remaining;
+        ++stale;
+      }
+    }
+    result.report["refinement"] = {{"passes", refinePasses}, {"kept", refineKept}, {"seconds", secondsSince(refineStarted)}};
   }
+  // The refinement's relaxation may have drawn vertices off tips again: the coverage repair
+  // looks again there.
+  if (refineKept > 0 && options.coverageRepairRounds > 0) {
+    std::vector<std::uint8_t> held(n);
+    for (std::size_t v = 0; v < n; ++v) held[v] = !refined[v] || pinned[v];
+    if (repairCoverageOnce(held) > 0) repairFlipsOnce();
+  }
+  if (options.coverageRepairRounds > 0)
+    result.report["coverage_repair"] = {{"samples", coverage.samples}, {"uncovered_before", coverage.uncoveredBefore},
+                                        {"uncovered_after", coverage.uncoveredAfter}, {"moves", coverage.moves},
+                                        {"rounds", coverage.rounds}, {"seconds", coverage.seconds}};
   if (options.flipRepairRounds > 0)
     result.report["flip_repair"] = {{"flipped_before", flips.flippedBefore}, {"flipped_after", flips.flippedAfter},
                                     {"intersecting_before", flips.intersectingBefore},

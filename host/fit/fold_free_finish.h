@@ -12,7 +12,11 @@
 //  4. vertices move on the sphere (the barrier energy never lets a face turn over) while the
 //     energy is measured on the target, pulled toward the learned correspondences at first and
 //     toward feature points throughout (lifted_relaxation.h);
-//  5. the result is lifted onto the target.
+//  5. the result is lifted onto the target;
+//  6. repairs on the lifted fit, every move on the sphere within the vertex's star: faces still
+//     flipped or crossing (flip_repair.h), parts of the target no face comes near and faces that
+//     stand off it (coverage_repair.h, never adding a flip or a crossing), then smaller faces
+//     around what is still bad (local_refinement.h, kept only when it leaves fewer bad faces).
 #include <nlohmann/json.hpp>
 
 #include <span>
@@ -40,6 +44,7 @@ struct FinishOptions {
   double lambda = 1.0;
   int surfaceSweeps = 0;     // local repairs on the target at the end (0: none)
   int flipRepairRounds = 40; // passes over the vertices of faces still flipped or intersecting after the lift (0: none); it stops early once a pass moves nothing
+  int refinePasses = 6;      // local refinements around faces the flip repair leaves bad (0: none)
   int coverageRepairRounds = 10;  // passes over the vertices around parts of the target left uncovered (0: none)
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
 };

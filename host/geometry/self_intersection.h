@@ -3,6 +3,7 @@
 // Faces that share a vertex always meet there, so they are never reported, even when they fold
 // onto each other (the flipped-face count sees those).
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -16,5 +17,8 @@ using FacePair = std::pair<std::uint32_t, std::uint32_t>;
 /// closed triangles intersect (touching counts), in ascending order. Candidates come from the
 /// scene's hierarchy (each face's bounding ball), the test is trianglesIntersect(); parallel.
 std::vector<FacePair> findSelfIntersections(const TriangleScene& scene);
+
+/// The same, only the pairs with at least one face among `faces` (which need not be sorted).
+std::vector<FacePair> findSelfIntersections(const TriangleScene& scene, std::span<const std::uint32_t> faces);
 
 }  // namespace sdm

@@ -73,3 +73,23 @@ TEST_CASE("the candidate search finds every pair a brute-force search finds", "[
   REQUIRE(brute.size() > 20);
   CHECK(findSelfIntersections(scene) == brute);
 }
+
+TEST_CASE("the search over some faces finds exactly the pairs that involve them", "[eval][self-intersection]") {
+  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
+  std::vector<glm::vec3> p = sphere.positions;
+  Random random(11);
+  for (glm::vec3& v : p)
+    v += 0.3f * glm::vec3(float(random.uniform() - 0.5), float(random.uniform() - 0.5), float(random.uniform() - 0.5));
+  const TriangleScene scene(p, sphere.triangles);
+  const std::vector<FacePair> all = findSelfIntersections(scene);
+  // Every seventh face, listed twice and out of order.
+  std::vector<std::uint32_t> some;
+  for (std::uint32_t f = 0; f < sphere.triangles.size(); f += 7) some.push_back(f);
+  std::vector<std::uint32_t> listed(some.rbegin(), some.rend());
+  listed.insert(listed.end(), some.begin(), some.end());
+  std::vector<FacePair> expected;
+  for (const FacePair& pair : all)
+    if (pair.first % 7 == 0 || pair.second % 7 == 0) expected.push_back(pair);
+  REQUIRE(expected.size() > 5);
+  CHECK(findSelfIntersections(scene, listed) == expected);
+}

@@ -1,0 +1,31 @@
+#pragma once
+// Where the template is too coarse for the target (a face spanning a crease comes out flipped,
+// faces at a thin part cross), the fold-free finish asks for smaller faces there: the reference
+// triangles shrink around the bad faces, back to their size some rings away, and the vertices
+// within those rings relax again on the sphere (lifted_relaxation.h) while the rest stay, so the
+// neighbourhood draws in vertices from around it. Every face stays positive on the sphere.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/progress.h"
+#include "geometry/mesh_topology.h"
+#include "param/lifted_relaxation.h"
+#include "param/reference_shapes.h"
+#include "param/spherical_atlas.h"
+
+namespace sdm {
+
+struct LocalRefinement {
+  int rings = 3;         // how far from the bad faces vertices move and faces shrink
+  double shrink = 0.25;  // reference area at the bad faces, as a fraction of their own
+  int sweeps = 10;
+};
+
+/// `fixed` vertices stay wherever they are. Returns which vertices were free to move.
+std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
+                  ReferenceShapes reference, std::span<const std::uint32_t> badFaces,
+                  std::span<const std::uint8_t> fixed, const LocalRefinement& refinement, LiftedRelaxOptions relax,
+                  LiftedMesh& mesh, ProgressSink& progress);
+
+}  // namespace sdm

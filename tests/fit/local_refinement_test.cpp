@@ -1,0 +1,73 @@
+// The finish's local refinement: around given bad faces the reference triangles shrink and the
+// vertices within a few rings relax on the sphere. It must draw vertices in (smaller faces at the
+// bad ones), leave every vertex beyond the rings where it was, and keep every face positive.
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include "core/progress.h"
+#include "fit/local_refinement.h"
+#include "param/sphere_embedding.h"
+#include "primitives/primitives.h"
+
+using namespace sdm;
+
+namespace {
+
+double sphericalArea(const LiftedMesh& mesh, const glm::uvec3& t) {
+  return 0.5 * glm::length(glm::cross(mesh.sphere[t.y] - mesh.sphere[t.x], mesh.sphere[t.z] - mesh.sphere[t.x]));
+}
+
+}  // namespace
+
+TEST_CASE("local refinement shrinks the faces around bad ones and holds the rest", "[fit][repair]") {
+  // Target: an ellipsoid, mapped to the sphere radially (one-to-one: it is star-shaped).
+  const Mesh target = makePrimitive(parsePrimitiveSpec("ellipsoid"));
+  std::vector<glm::dvec3> targetSphere;
+  for (const glm::vec3& p : target.positions) targetSphere.push_back(glm::normalize(glm::dvec3(p)));
+  const SphericalAtlas atlas(target.positions, target.normals, target.triangles, targetSphere);
+  double targetArea = 0.0;
+  for (const glm::uvec3& t : target.triangles)
+    targetArea += 0.5 * glm::length(glm::cross(target.positions[t.y] - target.positions[t.x], target.positions[t.z] - target.positions[t.x]));
+
+  // Template: a level-3 icosphere on the same sphere, lifted onto the ellipsoid.
+  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
+  const MeshTopology topology(sphere.positions.size(), sphere.triangles);
+  LiftedMesh mesh;
+  for (const glm::vec3& p : sphere.positions) mesh.sphere.push_back(glm::normalize(glm::dvec3(p)));
+  for (const glm::dvec3& y : mesh.sphere) mesh.at.push_back(atlas.locateAnywhere(y));
+  liftAll(atlas, mesh);
+  const ReferenceShapes reference = referenceShapes(sphere.positions, sphere.triangles, targetArea);
+
+  const std::uint32_t centre = 0;
+  const auto bad = topology.faces(centre);
+  const std::vector<std::uint32_t> badFaces(bad.begin(), bad.end());
+  double before = 0.0;
+  for (std::uint32_t f : badFaces) before += sphericalArea(mesh, sphere.triangles[f]);
+  const LiftedMesh start = mesh;
+
+  LocalRefinement refinement;
+  refinement.rings = 3;
+  refinement.shrink = 0.25;
+  SilentProgress progress;
+  const std::vector<std::uint8_t> moved =
+      refineAround(atlas, topology, sphere.triangles, reference, badFaces, {}, refinement, LiftedRelaxOptions{}, mesh, progress);
+
+  double after = 0.0;
+  for (std::uint32_t f : badFaces) after += sphericalArea(mesh, sphere.triangles[f]);
+  INFO("area of the bad faces on the sphere: " << before << " -> " << after);
+  CHECK(after < 0.7 * before);
+  CHECK(countInvertedOnSphere(mesh.sphere, sphere.triangles) == 0);
+  std::size_t free = 0;
+  for (std::size_t v = 0; v < mesh.sphere.size(); ++v) {
+    free += moved[v];
+    if (!moved[v]) REQUIRE(mesh.sphere[v] == start.sphere[v]);
+  }
+  // The centre, its first two rings, and nothing else.
+  CHECK(moved[centre] == 1);
+  CHECK(free > topology.ring(centre).size());
+  CHECK(free < mesh.sphere.size() / 4);
+  // Still on the target.
+  for (std::size_t v = 0; v < mesh.sphere.size(); ++v)
+    REQUIRE(glm::length(mesh.surface[v] - atlas.lift(atlas.locate(mesh.sphere[v], mesh.at[v].face))) < 1e-9);
+}
