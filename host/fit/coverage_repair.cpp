@@ -13,7 +13,6 @@
 #include "geometry/surface_sampling.h"
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
-#include "param/progressive_embedding.h"
 
 namespace sdm {
 namespace {
@@ -30,7 +29,10 @@ class SampleAssignment {
                    const LiftedMesh& mesh, std::size_t randomCount, std::uint64_t seed)
       : triangles_(triangles), mesh_(mesh), samples_(target.positions().begin(), target.positions().end()) {
     // The target's vertices (the tips of thin parts are often vertices) and random points.
-    const auto random = sampleSurface(target.positions(), target.triangles(), randomCount, seed);
+    // A stream of its own: `sdm eval` samples the target with the fit's seed, and the repair must
+    // not be tuned to the very points the evaluation then measures.
+    constexpr std::uint64_t kStream = 0x9e3779b97f4a7c15ull;
+    const auto random = sampleSurface(target.positions(), target.triangles(), randomCount, seed ^ kStream);
     samples_.insert(samples_.end(), random.begin(), random.end());
     sphere_.resize(samples_.size());
     tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t s) {
@@ -207,9 +209,12 @@ bool improve(StarMover& mover, StarCoverage& coverage, SampleAssignment& samples
   }
   if (trials.empty()) return false;
   std::stable_sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.cost < b.cost; });
+  // No worse in the flip repair's measure, and no face more that `sdm eval` counts.
   const double badness = mover.badnessAround(v, here) + 1e-9;
+  const StarMover::Defects defects = mover.defectsAround(v, here);
   for (const Trial& trial : trials)
-    if (mover.badnessAround(v, mover.lift(trial.at), badness) <= badness) {
+    if (mover.badnessAround(v, mover.lift(trial.at), badness) <= badness &&
+        mover.defectsAround(v, mover.lift(trial.at)).noWorseThan(defects)) {
       mover.moveTo(v, trial.sphere, trial.at);
       samples.reassign(topology.faces(v));
       return true;

@@ -210,6 +210,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
                                                              : (options.density == DensityMode::Curvature ? 4.0 : 0.0);
     finishOptions.seed = options.seed;
     finishOptions.coverageRepairRounds = options.finishCoverageRounds;
+    finishOptions.refinePasses = options.finishRefinePasses;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;
@@ -226,7 +227,8 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
                                       {"lambda", finishOptions.lambda},
                                       {"sphere_eta", finishOptions.sphereEta},
                                       {"flip_repair_rounds", finishOptions.flipRepairRounds},
-                                      {"coverage_repair_rounds", finishOptions.coverageRepairRounds}};
+                                      {"coverage_repair_rounds", finishOptions.coverageRepairRounds},
+                                      {"refine_passes", finishOptions.refinePasses}};
     std::fill(state.anchored.begin(), state.anchored.end(), std::uint8_t(1));
   } else if (options.method == FitMethod::Sdm) {
     // A point cloud has no faces to map onto the sphere: untangle on its local planes instead.

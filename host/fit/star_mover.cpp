@@ -77,6 +77,17 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, double 
   return sum;
 }
 
+StarMover::Defects StarMover::defectsAround(std::uint32_t v, const glm::vec3& moved) const {
+  Defects defects;
+  for (std::uint32_t f : topology_.faces(v)) {
+    const glm::uvec3 t = triangles_[f];
+    const glm::vec3 a = at(t.x, v, moved), b = at(t.y, v, moved), c = at(t.z, v, moved);
+    defects.flipped += isFlippedOrDegenerate(a, b, c, target_);
+    if (scene_) defects.crossings += intersections(t, a, b, c);
+  }
+  return defects;
+}
+
 std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::initializer_list<double> depths) const {
   const dvec3 from = mesh_.sphere[v];
   dvec3 mean(0.0);

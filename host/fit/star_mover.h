@@ -47,6 +47,14 @@ class StarMover {
   double badnessAround(std::uint32_t v, const glm::vec3& moved,
                        double bound = std::numeric_limits<double>::infinity()) const;
 
+  /// What `sdm eval` would count among v's faces with v at `moved`: faces flipped or
+  /// degenerate, and crossings of other faces.
+  struct Defects {
+    std::size_t flipped = 0, crossings = 0;
+    bool noWorseThan(const Defects& other) const { return flipped <= other.flipped && crossings <= other.crossings; }
+  };
+  Defects defectsAround(std::uint32_t v, const glm::vec3& moved) const;
+
   /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of
   /// each edge of the ring, toward the ring's centre (the positivity test refuses what leaves it).
   /// `depths`: fractions of the way there.
