@@ -91,6 +91,10 @@ constexpr int kFacePoints = 4;
 constexpr glm::vec3 kFaceBary[kFacePoints] = {{1.0f / 3, 1.0f / 3, 1.0f / 3}, {2.0f / 3, 1.0f / 6, 1.0f / 6},
                                               {1.0f / 6, 2.0f / 3, 1.0f / 6}, {1.0f / 6, 1.0f / 6, 2.0f / 3}};
 
+// Distances to the target are counted up to this fraction of its diagonal (a face farther off is
+// as bad as one this far: the search stays local).
+constexpr double kCapFraction = 0.05;
+
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
 double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, double reach,
                   double cap) {
@@ -116,7 +120,7 @@ class StarCoverage {
   StarCoverage(const SampleAssignment& samples, const TargetSurface& target, const MeshTopology& topology,
                std::span<const glm::uvec3> triangles, const LiftedMesh& mesh, double reach, double faceReach)
       : samples_(samples), target_(target), topology_(topology), triangles_(triangles), mesh_(mesh), reach_(reach),
-        faceReach_(faceReach), cap_(0.05 * target.diagonal()),
+        faceReach_(faceReach), cap_(kCapFraction * target.diagonal()),
         sampleArea_(double(target.area()) / double(std::max<std::size_t>(samples.points().size(), 1))) {}
 
   /// Gathers v's samples.
@@ -210,11 +214,10 @@ bool improve(StarMover& mover, StarCoverage& coverage, SampleAssignment& samples
   if (trials.empty()) return false;
   std::stable_sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.cost < b.cost; });
   // No worse in the flip repair's measure, and no face more that `sdm eval` counts.
-  const double badness = mover.badnessAround(v, here) + 1e-9;
-  const StarMover::Defects defects = mover.defectsAround(v, here);
+  StarMover::Defects defects, moved;
+  const double badness = mover.badnessAround(v, here, 0.0, &defects) + 1e-9;
   for (const Trial& trial : trials)
-    if (mover.badnessAround(v, mover.lift(trial.at), badness) <= badness &&
-        mover.defectsAround(v, mover.lift(trial.at)).noWorseThan(defects)) {
+    if (mover.badnessAround(v, mover.lift(trial.at), 0.0, &moved) <= badness && moved.noWorseThan(defects)) {
       mover.moveTo(v, trial.sphere, trial.at);
       samples.reassign(topology.faces(v));
       return true;
@@ -244,7 +247,6 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     return std::span<const glm::vec3>(positions);
   };
   TriangleScene scene(current(), triangles);
-  // The template faces whose samples lie beyond the reach of the whole fit.
   // Which template faces stand for samples beyond the reach of the whole fit, or lie off the
   // target themselves; `faces` are the ones to look at again.
   std::vector<std::uint8_t> far(triangles.size(), 0);
@@ -252,7 +254,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
       const std::uint32_t f = faces[i];
       const glm::uvec3 t = triangles[f];
-      far[f] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach, 0.05 * target.diagonal()) > 0.0;
+      far[f] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach, kCapFraction * target.diagonal()) > 0.0;
       for (std::uint32_t s : samples.samplesOf(f))
         far[f] = far[f] || !scene.closestPoint(samples.point(s), float(reach)).valid;
     });

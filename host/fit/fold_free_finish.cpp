@@ -295,6 +295,7 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
         ++stale;
       }
     }
+    // Its seconds include the flip repairs it runs (also summed in flip_repair.seconds).
     result.report["refinement"] = {{"passes", refinePasses}, {"kept", refineKept}, {"seconds", secondsSince(refineStarted)}};
   }
   // The refinement's relaxation may have drawn vertices off tips again: the coverage repair

@@ -28,13 +28,17 @@ double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   return longest > 0.0 ? twiceArea / (longest * longest) : 0.0;
 }
 
-// How badly a face disagrees with the target, as `sdm eval` measures it on float positions.
-double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
+// How badly a face disagrees with the target, as `sdm eval` measures it on float positions;
+// `counted`: whether `sdm eval` counts it as flipped or degenerate (the same test as
+// isFlippedOrDegenerate, on the same closest point).
+double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, bool& counted) {
   const double q = thinness(a, b, c);
-  if (!(q > kDegenerate)) return 1.0 + kMargin;
-  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+  counted = !(q > kDegenerate);
+  if (counted) return 1.0 + kMargin;
+  const glm::vec3 area = glm::cross(b - a, c - a);
   const TargetPoint closest = target.closest((a + b + c) / 3.0f);
-  const double cosine = double(glm::dot(n, closest.normal));
+  counted = !(glm::dot(area, closest.normal) > 0.0f);
+  const double cosine = double(glm::dot(glm::normalize(area), closest.normal));
   const double sliver = q < kThin ? 0.5 * (kThin - q) / kThin : 0.0;
   return sliver + (cosine > 0.0 ? std::max(0.0, kMargin - cosine) : 1.0 + kMargin - cosine);
 }
@@ -42,9 +46,9 @@ double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, c
 }  // namespace
 
 bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
-  if (!(thinness(a, b, c) > kDegenerate)) return true;
-  const glm::vec3 n = glm::cross(b - a, c - a);
-  return !(glm::dot(n, target.closest((a + b + c) / 3.0f).normal) > 0.0f);
+  bool counted = false;
+  faceBadness(a, b, c, target, counted);
+  return counted;
 }
 
 std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> triangles, const LiftedMesh& mesh,
@@ -61,31 +65,25 @@ std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> 
   return list;
 }
 
-double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, double bound) const {
+double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, double bound, Defects* defects) const {
+  if (defects) *defects = {}, bound = std::numeric_limits<double>::infinity();
   double sum = 0.0;
   const auto faces = topology_.faces(v);
   for (std::uint32_t f : faces) {
     const glm::uvec3 t = triangles_[f];
-    sum += faceBadness(at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved), target_);
+    bool counted = false;
+    sum += faceBadness(at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved), target_, counted);
+    if (defects) defects->flipped += counted;
   }
   if (!scene_) return sum;
   for (std::uint32_t f : faces) {
     if (sum >= bound) return sum;
     const glm::uvec3 t = triangles_[f];
-    sum += double(intersections(t, at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved)));
+    const std::size_t crossings = intersections(t, at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved));
+    sum += double(crossings);
+    if (defects) defects->crossings += crossings;
   }
   return sum;
-}
-
-StarMover::Defects StarMover::defectsAround(std::uint32_t v, const glm::vec3& moved) const {
-  Defects defects;
-  for (std::uint32_t f : topology_.faces(v)) {
-    const glm::uvec3 t = triangles_[f];
-    const glm::vec3 a = at(t.x, v, moved), b = at(t.y, v, moved), c = at(t.z, v, moved);
-    defects.flipped += isFlippedOrDegenerate(a, b, c, target_);
-    if (scene_) defects.crossings += intersections(t, a, b, c);
-  }
-  return defects;
 }
 
 std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::initializer_list<double> depths) const {

@@ -42,18 +42,18 @@ class StarMover {
   /// How far any vertex has moved since the scene was last updated.
   float movedSince() const { return movedSince_; }
 
-  /// Flipped-face badness of v's faces with v at `moved` (0 when all agree with the target with
-  /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`.
-  double badnessAround(std::uint32_t v, const glm::vec3& moved,
-                       double bound = std::numeric_limits<double>::infinity()) const;
-
-  /// What `sdm eval` would count among v's faces with v at `moved`: faces flipped or
-  /// degenerate, and crossings of other faces.
+  /// What `sdm eval` would count among a star's faces: faces flipped or degenerate, and
+  /// crossings of other faces.
   struct Defects {
     std::size_t flipped = 0, crossings = 0;
     bool noWorseThan(const Defects& other) const { return flipped <= other.flipped && crossings <= other.crossings; }
   };
-  Defects defectsAround(std::uint32_t v, const glm::vec3& moved) const;
+
+  /// Flipped-face badness of v's faces with v at `moved` (0 when all agree with the target with
+  /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`;
+  /// with `defects`, counts everything and fills them in as well.
+  double badnessAround(std::uint32_t v, const glm::vec3& moved, double bound = std::numeric_limits<double>::infinity(),
+                       Defects* defects = nullptr) const;
 
   /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of
   /// each edge of the ring, toward the ring's centre (the positivity test refuses what leaves it).

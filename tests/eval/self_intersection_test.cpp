@@ -12,6 +12,15 @@ using namespace sdm;
 
 namespace {
 
+// An icosphere of level 3 with every vertex moved by up to about one edge length: faces cross.
+std::vector<glm::vec3> crumpled(const Mesh& sphere) {
+  std::vector<glm::vec3> p = sphere.positions;
+  Random random(11);
+  for (glm::vec3& v : p)
+    v += 0.3f * glm::vec3(float(random.uniform() - 0.5), float(random.uniform() - 0.5), float(random.uniform() - 0.5));
+  return p;
+}
+
 std::size_t countPairs(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles) {
   const TriangleScene scene(positions, triangles);
   return findSelfIntersections(scene).size();
@@ -53,12 +62,8 @@ TEST_CASE("a vertex pushed through the opposite side makes its faces cross the s
 }
 
 TEST_CASE("the candidate search finds every pair a brute-force search finds", "[eval][self-intersection]") {
-  // A crumpled icosphere: every vertex moved by up to about one edge length, so faces cross.
   const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
-  std::vector<glm::vec3> p = sphere.positions;
-  Random random(11);
-  for (glm::vec3& v : p)
-    v += 0.3f * glm::vec3(float(random.uniform() - 0.5), float(random.uniform() - 0.5), float(random.uniform() - 0.5));
+  const std::vector<glm::vec3> p = crumpled(sphere);
   const auto& t = sphere.triangles;
   std::vector<FacePair> brute;
   for (std::uint32_t f = 0; f < t.size(); ++f)
@@ -76,11 +81,7 @@ TEST_CASE("the candidate search finds every pair a brute-force search finds", "[
 
 TEST_CASE("the search over some faces finds exactly the pairs that involve them", "[eval][self-intersection]") {
   const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
-  std::vector<glm::vec3> p = sphere.positions;
-  Random random(11);
-  for (glm::vec3& v : p)
-    v += 0.3f * glm::vec3(float(random.uniform() - 0.5), float(random.uniform() - 0.5), float(random.uniform() - 0.5));
-  const TriangleScene scene(p, sphere.triangles);
+  const TriangleScene scene(crumpled(sphere), sphere.triangles);
   const std::vector<FacePair> all = findSelfIntersections(scene);
   // Every seventh face, listed twice and out of order.
   std::vector<std::uint32_t> some;
