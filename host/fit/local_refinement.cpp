@@ -7,10 +7,11 @@
 
 namespace sdm {
 
-std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
-                  ReferenceShapes reference, std::span<const std::uint32_t> badFaces,
-                  std::span<const std::uint8_t> fixed, const LocalRefinement& refinement, LiftedRelaxOptions relax,
-                  LiftedMesh& mesh, ProgressSink& progress) {
+std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology,
+                                       std::span<const glm::uvec3> triangles, ReferenceShapes reference,
+                                       std::span<const std::uint32_t> badFaces, std::span<const std::uint8_t> fixed,
+                                       const LocalRefinement& refinement, LiftedRelaxOptions relax, LiftedMesh& mesh,
+                                       ProgressSink& progress) {
   const std::size_t n = mesh.sphere.size();
   // Rings from the bad faces' corners, breadth first.
   constexpr int kFar = std::numeric_limits<int>::max();
@@ -47,7 +48,7 @@ std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTo
     reference.inverse[f] /= std::sqrt(s);
   }
   relax.sweeps = refinement.sweeps;
-  relax.lambda *= 4.0;
+  relax.lambda *= refinement.areaWeight;
   relax.pullSweeps = 0;
   relaxLifted(atlas, topology, triangles, reference, held, {}, {}, mesh, relax, progress);
   for (std::uint8_t& h : held) h = !h;

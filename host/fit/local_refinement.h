@@ -20,12 +20,14 @@ struct LocalRefinement {
   int rings = 3;         // how far from the bad faces vertices move and faces shrink
   double shrink = 0.25;  // reference area at the bad faces, as a fraction of their own
   int sweeps = 10;
+  double areaWeight = 4.0;  // times the relaxation's own: size counts more than shape here
 };
 
 /// `fixed` vertices stay wherever they are. Returns which vertices were free to move.
-std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
-                  ReferenceShapes reference, std::span<const std::uint32_t> badFaces,
-                  std::span<const std::uint8_t> fixed, const LocalRefinement& refinement, LiftedRelaxOptions relax,
-                  LiftedMesh& mesh, ProgressSink& progress);
+std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology,
+                                       std::span<const glm::uvec3> triangles, ReferenceShapes reference,
+                                       std::span<const std::uint32_t> badFaces, std::span<const std::uint8_t> fixed,
+                                       const LocalRefinement& refinement, LiftedRelaxOptions relax, LiftedMesh& mesh,
+                                       ProgressSink& progress);
 
 }  // namespace sdm

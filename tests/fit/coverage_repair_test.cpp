@@ -1,7 +1,6 @@
 // The finish's coverage repair: on a template far too coarse for its target (642 vertices onto
 // CGAL's cow) the lift cuts off the tips of legs, horns, ears and tail; the repair must bring
-// most of them back, leave no face flipped or crossing that the flip repair had fixed, and keep
-// every vertex on the target.
+// most of them back, leave few flipped faces, and keep every vertex on the target.
 #include <catch2/catch.hpp>
 
 #include "fit/fit_support.h"
@@ -18,14 +17,14 @@ TEST_CASE("the coverage repair brings the cut-off tips of thin parts back", "[fi
   INFO(coverage.dump());
   INFO(flips.dump());
   const std::size_t before = coverage["uncovered_before"], after = coverage["uncovered_after"];
-  // The lift alone leaves about a sixth of the samples beyond reach (0.7 % of the diagonal).
+  // The lift alone leaves at least a tenth of the samples beyond reach (0.7 % of the diagonal).
   REQUIRE(before * 10 >= coverage["samples"].get<std::size_t>());
   CHECK(after * 3 <= before);
   CHECK(coverage["moves"].get<std::size_t>() > 0);
   // What `sdm eval` then measures, on its own samples.
   CHECK(run.quality.coverage >= 0.98);
   CHECK(run.quality.outputToTarget.p95 <= 0.006 * run.quality.targetDiagonal);
-  // The flip repair's figures are the final ones: the coverage moves added nothing it counts.
+  // The report's flip figures are what `sdm eval` finds on the output.
   CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == flips["flipped_after"].get<std::size_t>());
   CHECK(run.quality.selfIntersectingPairs == flips["intersecting_after"].get<std::size_t>());
   CHECK(run.quality.flippedFaces <= 4);
