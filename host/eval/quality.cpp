@@ -88,7 +88,9 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   report.degenerateFaces = orientation.degenerate;
 
   const TriangleScene outputScene(positions, triangles);
-  report.selfIntersectingPairs = findSelfIntersections(outputScene).size();
+  const std::vector<FacePair> crossing = findSelfIntersections(outputScene);
+  report.selfIntersectingPairs = crossing.size();
+  report.selfIntersectingPairList.assign(crossing.begin(), crossing.end());
 
   // Output -> target: how far the mesh strays from the target.
   const std::vector<glm::vec3> outputPoints =

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -40,8 +41,9 @@ struct QualityReport {
   double targetDiagonal = 0;
   std::optional<Distortion> distortion;        // when a source mesh was given
   std::vector<std::uint32_t> flippedFaceList;  // ascending, for renderers
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> selfIntersectingPairList;  // (f, g), f < g, ascending
 
-  /// Every figure but flippedFaceList; distances also as percent of targetDiagonal.
+  /// Every figure but the two lists; distances also as percent of targetDiagonal.
   nlohmann::json toJson() const;
 };
 

@@ -65,3 +65,27 @@ TEST_CASE("sdm eval refuses input it cannot use, with one line and exit 2", "[ev
   expectOneLineRefusal(runSdm("eval " + shellQuote((files.dir / "absent.ply").string()) + " --target sphere"), "absent.ply");
   expectOneLineRefusal(runSdm("eval " + mesh), "--target");
 }
+
+TEST_CASE("sdm eval --list-defects names the flipped faces and the crossing pairs", "[eval][cli]") {
+  const Files files;
+  // sphere:L2 with face 7 turned over: the one flipped face.
+  Mesh turned = makePrimitive(parsePrimitiveSpec("sphere:L2"));
+  std::swap(turned.triangles[7].y, turned.triangles[7].z);
+  const std::string turnedPath = (files.dir / "turned.off").string();
+  writeMesh(turned, turnedPath);
+  const CommandResult json = runSdm("eval " + shellQuote(turnedPath) + " --target sphere:L2 --json --samples 100 --list-defects");
+  INFO("stderr: " << json.err);
+  REQUIRE(json.exitCode == 0);
+  const nlohmann::json report = nlohmann::json::parse(json.out);
+  CHECK(report["flipped_face_list"] == nlohmann::json::array({7}));
+  CHECK(report["self_intersecting_pair_list"].empty());
+  // Two triangles through each other: faces 0 and 1 cross.
+  const std::string crossPath = (files.dir / "cross.off").string();
+  writeFile(crossPath, "OFF\n6 2 0\n-1 0 0\n1 0 0\n0 1 0\n0 0.5 -1\n0 0.5 1\n0 -1 0\n3 0 1 2\n3 3 4 5\n");
+  const CommandResult text = runSdm("eval " + shellQuote(crossPath) + " --target sphere:L2 --samples 100 --list-defects");
+  REQUIRE(text.exitCode == 0);
+  CHECK(text.out.find("crossing pair list   0/1") != std::string::npos);
+  // Without the flag the lists stay out of the JSON (they can be long).
+  const CommandResult plain = runSdm("eval " + shellQuote(turnedPath) + " --target sphere:L2 --json --samples 100");
+  CHECK(!nlohmann::json::parse(plain.out).contains("flipped_face_list"));
+}

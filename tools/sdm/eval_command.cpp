@@ -25,6 +25,7 @@ struct EvalOptions {
   std::string target;
   std::string source;
   bool json = false;
+  bool listDefects = false;
   std::size_t samples = 100000;
   std::uint64_t seed = 1;
   double coverageFraction = 0.01;
@@ -124,6 +125,13 @@ void printText(const QualityReport& r, const EvalOptions& options, const WeldedM
     row("conformal ratio", "mean " + number(d.meanConformal) + ", max " + number(d.maxConformal));
   }
   row("samples", std::to_string(options.samples) + " per surface plus vertices, seed " + std::to_string(options.seed));
+  if (options.listDefects) {
+    std::string flipped, crossing;
+    for (std::uint32_t f : r.flippedFaceList) flipped += " " + std::to_string(f);
+    for (const auto& [f, g] : r.selfIntersectingPairList) crossing += " " + std::to_string(f) + "/" + std::to_string(g);
+    row("flipped face list", flipped.empty() ? " -" : flipped.substr(1));
+    row("crossing pair list", crossing.empty() ? " -" : crossing.substr(1));
+  }
 }
 
 }  // namespace
@@ -137,6 +145,8 @@ void addEvalCommand(CLI::App& app) {
                                                 "spec (sphere:L5)")->required();
   command->add_option("-s,--source", o->source, "The same mesh before the fit, for the distortion figures");
   command->add_flag("--json", o->json, "Print the report as JSON");
+  command->add_flag("--list-defects", o->listDefects,
+                    "Also list the flipped faces and the crossing face pairs (face indices in the file's order)");
   command->add_option("--samples", o->samples, "Random points on each surface, besides the vertices")
       ->check(CLI::Range(std::size_t(0), std::size_t(100000000)));
   command->add_option("--seed", o->seed, "Seed of the random samples");
@@ -151,7 +161,11 @@ void addEvalCommand(CLI::App& app) {
     options.seed = o->seed;
     options.coverageFraction = o->coverageFraction;
     const QualityReport report = evaluateQuality(mesh.positions, mesh.triangles, *target.surface, options, source);
-    if (o->json) std::cout << report.toJson().dump(2) << "\n";
+    if (o->json) {
+      nlohmann::json j = report.toJson();
+      if (o->listDefects) j["flipped_face_list"] = report.flippedFaceList, j["self_intersecting_pair_list"] = report.selfIntersectingPairList;
+      std::cout << j.dump(2) << "\n";
+    }
     else printText(report, *o, mesh, target);
   });
 }
