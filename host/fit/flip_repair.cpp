@@ -31,10 +31,31 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
   return true;
 }
 
+// The same over target points near v's ring, sphere positivity not asked: kept only if no more
+// of v's faces are flipped or crossing.
+bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
+  StarMover::Defects now;
+  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), 0.0, &now);
+  if (current <= 0.0) return false;
+  double best = current;
+  AtlasPoint bestAt = mesh.at[v];
+  for (const AtlasPoint& at : mover.surfaceCandidates(v)) {
+    const glm::vec3 p = mover.lift(at);
+    if (mover.badnessAround(v, p, best) >= best - 1e-9) continue;
+    StarMover::Defects defects;
+    const double badness = mover.badnessAround(v, p, 0.0, &defects);
+    if (badness < best - 1e-9 && defects.noWorseThan(now)) best = badness, bestAt = at;
+  }
+  if (best >= current) return false;
+  mover.moveTo(v, bestAt);
+  return true;
+}
+
 }  // namespace
 
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
-                             const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds) {
+                             const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
+                             RepairMoves moves) {
   const auto started = std::chrono::steady_clock::now();
   FlipRepairResult result;
   StarMover mover(atlas, topology, triangles, target, mesh);
@@ -65,7 +86,8 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     std::vector<std::uint32_t> touched;  // faces of the vertices that moved
     for (std::uint32_t v : vertices)
-      if ((fixed.empty() || !fixed[v]) && improve(mover, mesh, v)) {
+      if ((fixed.empty() || !fixed[v]) &&
+          (moves == RepairMoves::onSphere ? improve(mover, mesh, v) : improveOnSurface(mover, mesh, v))) {
         ++result.moves;
         for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
       }

@@ -25,8 +25,16 @@ struct FlipRepairResult {
   double seconds = 0.0;
 };
 
+/// Where a vertex may go. onSphere: within its star on the sphere, every face around it kept
+/// positive there (the fit stays one-to-one with the sphere). onSurface: anywhere on the target
+/// near its ring, judged only by what `sdm eval` counts (a move is kept when the faces around
+/// the vertex get better and none more of them flipped or crossing); the faces may then turn on
+/// the sphere, so this is the last step, for faces the sphere's moves cannot mend.
+enum class RepairMoves { onSphere, onSurface };
+
 /// Up to `rounds` passes over the vertices of flipped and intersecting faces (vertices with `fixed` set stay).
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
-                             const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds);
+                             const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
+                             RepairMoves moves = RepairMoves::onSphere);
 
 }  // namespace sdm

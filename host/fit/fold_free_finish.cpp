@@ -247,8 +247,8 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   // or crossing more. The flip repair then looks again where those moves opened room.
   FlipRepairResult flips;
   bool firstFlipPass = true;
-  auto repairFlipsOnce = [&] {
-    const FlipRepairResult pass = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds);
+  auto repairFlipsOnce = [&](RepairMoves moves = RepairMoves::onSphere) {
+    const FlipRepairResult pass = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds, moves);
     if (std::exchange(firstFlipPass, false))
       flips.flippedBefore = pass.flippedBefore, flips.intersectingBefore = pass.intersectingBefore;
     flips.flippedAfter = pass.flippedAfter, flips.intersectingAfter = pass.intersectingAfter;
@@ -304,6 +304,15 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     std::vector<std::uint8_t> held(n);
     for (std::size_t v = 0; v < n; ++v) held[v] = !refined[v] || pinned[v];
     if (repairCoverageOnce(held) > 0) repairFlipsOnce();
+  }
+  // Last, faces the sphere's moves could not mend (a long face across a sharp rim, a sliver
+  // along a thin sheet): their vertices may move anywhere on the target near their ring.
+  if (options.flipRepairRounds > 0 && !flips.remaining.empty()) {
+    const FlipRepairResult kept = flips;
+    repairFlipsOnce(RepairMoves::onSurface);
+    result.report["surface_repair"] = {{"flipped_before", kept.flippedAfter}, {"intersecting_before", kept.intersectingAfter},
+                                       {"flipped_after", flips.flippedAfter}, {"intersecting_after", flips.intersectingAfter},
+                                       {"moves", flips.moves - kept.moves}, {"seconds", flips.seconds - kept.seconds}};
   }
   if (options.coverageRepairRounds > 0)
     result.report["coverage_repair"] = {{"samples", coverage.samples}, {"uncovered_before", coverage.uncoveredBefore},

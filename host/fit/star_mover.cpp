@@ -1,5 +1,6 @@
 #include "fit/star_mover.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
@@ -101,6 +102,30 @@ std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::initializer_l
   }
   const dvec3 centre = glm::normalize(mean);
   for (double t : {0.25, 0.5, 0.75, 1.0}) candidates.push_back(glm::normalize((1.0 - t) * from + t * centre));
+  return candidates;
+}
+
+std::vector<AtlasPoint> StarMover::surfaceCandidates(std::uint32_t v, std::initializer_list<double> depths) const {
+  const glm::vec3 from(mesh_.surface[v]);
+  glm::vec3 mean(0.0f);
+  std::vector<glm::vec3> points;
+  const auto ring = topology_.ring(v);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const glm::vec3 u(mesh_.surface[ring[i]]), w(mesh_.surface[ring[(i + 1) % ring.size()]]);
+    mean += u;
+    for (double t : depths) {
+      points.push_back(glm::mix(from, u, float(t)));
+      points.push_back(glm::mix(from, 0.5f * (u + w), float(t)));
+    }
+  }
+  const glm::vec3 centre = mean / float(std::max<std::size_t>(ring.size(), 1));
+  for (double t : {0.25, 0.5, 0.75, 1.0}) points.push_back(glm::mix(from, centre, float(t)));
+  std::vector<AtlasPoint> candidates;
+  candidates.reserve(points.size());
+  for (const glm::vec3& p : points) {
+    const TargetPoint q = target_.project(p, mesh_.at[v].face);
+    candidates.push_back({q.face, glm::dvec3(q.bary)});
+  }
   return candidates;
 }
 

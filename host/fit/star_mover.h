@@ -60,6 +60,11 @@ class StarMover {
   /// `depths`: fractions of the way there.
   std::vector<glm::dvec3> starCandidates(std::uint32_t v, std::initializer_list<double> depths = {0.1, 0.25, 0.45, 0.65, 0.85}) const;
 
+  /// Target points near v's ring: v moved in space toward each neighbour, each ring edge's middle
+  /// and the ring's centre (same depths as starCandidates), then projected onto the target by a
+  /// walk from where v is (so it stays on the same sheet of a thin part).
+  std::vector<AtlasPoint> surfaceCandidates(std::uint32_t v, std::initializer_list<double> depths = {0.1, 0.25, 0.45, 0.65, 0.85}) const;
+
   /// Whether every face around v stays clearly positive on the sphere with v at y.
   bool positiveAround(std::uint32_t v, const glm::dvec3& y) const;
 
@@ -69,6 +74,9 @@ class StarMover {
 
   /// Commits the move of v to sphere point y, found at `at`.
   void moveTo(std::uint32_t v, const glm::dvec3& y, const AtlasPoint& at);
+  /// Commits the move of v to a target point; its sphere point follows through the atlas (the
+  /// faces around it may then turn on the sphere).
+  void moveTo(std::uint32_t v, const AtlasPoint& at) { moveTo(v, atlas_.toSphere(at.face, at.bary), at); }
 
  private:
   glm::vec3 at(std::uint32_t u, std::uint32_t v, const glm::vec3& moved) const {

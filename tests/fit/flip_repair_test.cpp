@@ -28,3 +28,20 @@ TEST_CASE("the repair after the lift removes flipped and self-intersecting faces
   CHECK(run.quality.degenerateFaces == 0);
   CHECK(run.prepared.problem.triangles == run.prepared.welded.triangles);
 }
+
+TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[fit][repair]") {
+  // CGAL's cow onto the capped cylinder, seed 2: faces across the rim stay flipped after the
+  // moves on the sphere, and the repair on the target moves vertices off their sphere places.
+  FitOptions options;
+  options.seed = 2;
+  const test::FitRun run = test::runFitJob(test::cgalMesh("cow").string(), "cylinder", options);
+  const nlohmann::json& surface = run.outcome.report["finish"]["surface_repair"];
+  INFO(surface.dump());
+  REQUIRE(surface.is_object());
+  CHECK(surface["moves"].get<std::size_t>() > 0);
+  CHECK(surface["flipped_after"].get<std::size_t>() <= surface["flipped_before"].get<std::size_t>());
+  CHECK(surface["intersecting_after"].get<std::size_t>() <= surface["intersecting_before"].get<std::size_t>());
+  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == surface["flipped_after"].get<std::size_t>());
+  CHECK(run.quality.selfIntersectingPairs == surface["intersecting_after"].get<std::size_t>());
+  for (const glm::vec3& p : run.outcome.positions) CHECK(run.prepared.target->closest(p).distance <= 1e-5f * run.quality.targetDiagonal);
+}
