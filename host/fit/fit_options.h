@@ -18,9 +18,15 @@ enum class FitMethod {
 };
 
 enum class DensityMode {
+  Auto,       // feature for --method sdm on a mesh target, else uniform
   Uniform,    // control points drawn in proportion to the area they stand for
+  Feature,    // uniform, but denser where the target is thinner than the faces (feature_size.h; sdm only)
   Curvature,  // eq. 19: P_u = C_u / Z + beta, times the area
 };
+
+/// What Auto stands for with this method and target.
+DensityMode resolvedDensity(DensityMode asked, FitMethod method, bool pointCloudTarget);
+const char* densityName(DensityMode mode);
 
 /// Feature constraint: template vertex `vertex` must end on the target point.
 struct FeaturePair {
@@ -34,7 +40,7 @@ struct FitOptions {
   std::uint64_t seed = 1;
   std::size_t batch = 0;    // selections per batch; 0 = automatic; 1 = the paper's sequential order
   int threads = 0;          // 0 = all cores
-  DensityMode density = DensityMode::Uniform;
+  DensityMode density = DensityMode::Auto;
   double beta = 0.2;        // eq. 19's floor on the selection probability (relative to the mean)
   std::size_t targetPoints = 0;  // control points; 0 = the target's vertices (or a primitive's default)
   std::vector<FeaturePair> features;

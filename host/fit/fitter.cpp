@@ -2,12 +2,14 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "fit/competitive_learning.h"
 #include "fit/curvature.h"
 #include "fit/energy_minimization.h"
+#include "fit/feature_size.h"
 #include "fit/fold_free_finish.h"
 #include "fit/foldover.h"
 #include "fit/surface_untangler.h"
@@ -36,7 +38,8 @@ std::vector<double> selectionWeights(const TargetSurface& target, const FitOptio
   double meanArea = 0.0;
   for (std::size_t i = 0; i < control.size(); ++i) meanArea += control.areas[i];
   meanArea /= double(std::max<std::size_t>(control.size(), 1));
-  if (options.density == DensityMode::Curvature && !target.isPointCloud()) {
+  if (resolvedDensity(options.density, options.method, target.isPointCloud()) == DensityMode::Curvature &&
+      !target.isPointCloud()) {
     const MeshTopology topology(target.positions().size(), target.triangles());
     const std::vector<float> vertexCurvature = absoluteMeanCurvature(target.positions(), target.triangles(), topology);
     std::vector<float> curvature(control.size());
@@ -86,6 +89,21 @@ nlohmann::json passJson(const PassStatistics& s) {
 
 }  // namespace
 
+DensityMode resolvedDensity(DensityMode asked, FitMethod method, bool pointCloudTarget) {
+  if (asked != DensityMode::Auto) return asked;
+  return method == FitMethod::Sdm && !pointCloudTarget ? DensityMode::Feature : DensityMode::Uniform;
+}
+
+const char* densityName(DensityMode mode) {
+  switch (mode) {
+    case DensityMode::Auto: return "auto";
+    case DensityMode::Uniform: return "uniform";
+    case DensityMode::Feature: return "feature";
+    case DensityMode::Curvature: return "curvature";
+  }
+  return "?";
+}
+
 FitParameters resolveParameters(const FitOptions& o, std::size_t templateVertices, std::size_t controlPoints) {
   FitParameters p{};
   p.epsStart = o.epsStart;
@@ -110,6 +128,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
   const ControlPoints& control = target.controlPoints();
   const std::size_t n = problem.start.size();
   FitParameters params = resolveParameters(options, n, control.size());
+  const DensityMode density = resolvedDensity(options.density, options.method, target.isPointCloud());
   params.zeta = options.zetaEdges * target.meanEdgeLength();
   params.tau = options.tauSpacings * target.meanControlSpacing();
 
@@ -207,21 +226,31 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     // The second learning is what carries a non-uniform density onto the target; with uniform
     // density it is off (docs/fitting.md, step 3).
     finishOptions.sphereEta = options.finishSphereEta >= 0.0 ? options.finishSphereEta
-                                                             : (options.density == DensityMode::Curvature ? 4.0 : 0.0);
+                                                             : (density == DensityMode::Curvature ? 4.0 : 0.0);
     finishOptions.seed = options.seed;
     finishOptions.coverageRepairRounds = options.finishCoverageRounds;
     finishOptions.refinePasses = options.finishRefinePasses;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;
-    std::vector<double> density;
-    if (options.density == DensityMode::Curvature) density = curvatureDensity(target, options.beta);
-    finishOptions.targetDensity = density;
+    std::vector<double> targetDensity;
+    nlohmann::json featureDensity;
+    if (density == DensityMode::Curvature) targetDensity = curvatureDensity(target, options.beta);
+    if (density == DensityMode::Feature) {
+      std::vector<double> feature = featureSizeDensity(target, problem.triangles.size());
+      const std::size_t denser = std::size_t(std::count_if(feature.begin(), feature.end(), [](double d) { return d > 1.0; }));
+      featureDensity = {{"denser_target_vertices", denser},
+                                   {"max", *std::max_element(feature.begin(), feature.end())}};
+      // Nowhere thin: exactly the uniform fit (not one with factors of 1 that differ in the last bit).
+      if (denser > 0) targetDensity = std::move(feature);
+    }
+    finishOptions.targetDensity = targetDensity;
     FinishResult finished = foldFreeFinish(problem.rest, problem.triangles, topology, state.positions, target,
                                            finishFeatures, finishOptions, progress);
     state.positions = std::move(finished.positions);
     phases["finish"] = secondsSince(finishStarted);
     report["finish"] = finished.report;
+    if (!featureDensity.is_null()) report["finish"]["feature_density"] = featureDensity;
     report["finish"]["parameters"] = {{"sweeps", finishOptions.sweeps},
                                       {"pull_sweeps", finishOptions.pullSweeps},
                                       {"lambda", finishOptions.lambda},
@@ -266,7 +295,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
                           {"zeta", params.zeta},            {"tau", params.tau},
                           {"w", params.w},                  {"theta_e", params.thetaE},
                           {"energy_sweeps", params.energySweeps},
-                          {"density", options.density == DensityMode::Uniform ? "uniform" : "curvature"},
+                          {"density", densityName(density)},
                           {"beta", options.beta},           {"control_points", control.size()},
                           {"features", problem.features.size()}};
   phases["total"] = secondsSince(fitStarted);

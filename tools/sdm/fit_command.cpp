@@ -22,7 +22,7 @@ namespace {
 
 struct FitCommandOptions {
   FitRequest request;
-  std::string output, report, method = "sdm", density = "uniform", placement = "auto";
+  std::string output, report, method = "sdm", density = "auto", placement = "auto";
   std::string preview, progress = "auto", writeTarget;
   std::string backend = "auto", device;
 };
@@ -56,7 +56,9 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--backend", o->backend, "auto (a Vulkan GPU when there is one, else the CPU), cpu or vulkan");
   command->add_option("--device", o->device, "Vulkan device by index or part of its name (see `sdm devices`)");
   command->add_option("--features", o->request.featuresFile, "Feature constraints (JSON: template vertex -> target vertex or point)");
-  command->add_option("--density", o->density, "Vertex density: uniform or curvature (eq. 19)");
+  command->add_option("--density", o->density,
+                      "Vertex density: auto (feature for --method sdm, else uniform), uniform, feature (more vertices where "
+                      "the target is thinner than the faces; sdm only) or curvature (eq. 19)");
   command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19)");
   command->add_option("--target-points", f.targetPoints, "Resample the target with N control points (default: its vertices)");
   command->add_option("--placement", o->placement, "auto (template encloses target / primitive placed in template) or none");
@@ -87,9 +89,13 @@ void addFitCommand(CLI::App& app) {
     if (!o->writeTarget.empty()) formatFromPath(o->writeTarget), refuseInputs(o->writeTarget, request);
     const std::unique_ptr<ProgressSink> progress = makeProgressSink(o->progress);
     request.options.method = parseMethod(o->method);
-    if (o->density == "uniform") request.options.density = DensityMode::Uniform;
+    if (o->density == "auto") request.options.density = DensityMode::Auto;
+    else if (o->density == "uniform") request.options.density = DensityMode::Uniform;
+    else if (o->density == "feature") request.options.density = DensityMode::Feature;
     else if (o->density == "curvature") request.options.density = DensityMode::Curvature;
-    else throw InputError("--density: unknown mode '" + o->density + "' (uniform or curvature)");
+    else throw InputError("--density: unknown mode '" + o->density + "' (auto, uniform, feature or curvature)");
+    if (request.options.density == DensityMode::Feature && request.options.method != FitMethod::Sdm)
+      throw InputError("--density feature acts in the fold-free finish, which only --method sdm has");
     if (o->placement == "auto") request.placement = PlacementMode::Auto;
     else if (o->placement == "none") request.placement = PlacementMode::None;
     else throw InputError("--placement: unknown mode '" + o->placement + "' (auto or none)");

@@ -1,0 +1,37 @@
+#pragma once
+// Where the target is thin: the local feature size at each target vertex, half the smaller of its
+// thickness (the distance to the opposite side, inward along the normal) and its gap (the
+// distance to another part of the surface, outward). A tail, an ear or a leg has a small one, and
+// so has a part lying close against another. A face wider than that cuts through the target
+// or crosses the faces on the other side, so the fit's feature density (`--density feature`, the
+// default of `--method sdm`) puts more vertices there.
+#include <vector>
+
+#include "fit/target_surface.h"
+
+namespace sdm {
+
+/// Per target vertex; the diagonal where no ray finds the surface again. Where the target
+/// crosses itself, a ray may meet a face from the side a closed surface would not show it (the
+/// outward ray a back, the inward ray a front): such a hit is not counted. Parallel,
+/// deterministic.
+std::vector<float> localFeatureSize(const TargetSurface& target);
+
+struct FeatureDensityOptions {
+  // Wanted edge length as a multiple of the local feature size: 1.5 gives a tube of radius r
+  // about 4 edges around (2 pi r / 1.5 r). Measured on sphere:L4 -> cow (docs/results.md): 1.25
+  // and 2 left 19-57 crossing pairs at the tail on seeds 1-3, 1.5 none on two of them.
+  double edgeRatio = 1.5;
+  // The most a region may be denser than uniform: 64 = edges 8 times shorter. 16 was too little
+  // for the cow's tail (25-40 pairs), 128 no better than 64.
+  double maxDensity = 64.0;
+};
+
+/// Vertex density per target vertex for a template of `templateFaces` faces: (h / (edgeRatio
+/// lfs))^2 clamped to [1, maxDensity], where h is the edge length the template would have spread
+/// evenly over the target. Then 3 passes of the larger of a vertex's value and its ring's mean,
+/// so that face sizes change gradually. All 1 where the target is nowhere thinner than h.
+std::vector<double> featureSizeDensity(const TargetSurface& target, std::size_t templateFaces,
+                                       const FeatureDensityOptions& options = {});
+
+}  // namespace sdm

@@ -1,0 +1,93 @@
+// The feature density (feature_size.h): the local feature size is half the target's thickness or
+// half its gap to another part, and a fit with `--density feature` puts more vertices on the
+// target's thin parts than a uniform one.
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+#include "fit/feature_size.h"
+#include "fit/fit_support.h"
+#include "mesh/weld.h"
+#include "primitives/primitives.h"
+#include "support/test_support.h"
+
+using namespace sdm;
+
+namespace {
+
+WeldedMesh sphereMesh() { return weld(makePrimitive(parsePrimitiveSpec("sphere:L3"))); }
+
+// The vertex farthest along `direction`.
+std::size_t extreme(const std::vector<glm::vec3>& positions, const glm::vec3& direction) {
+  return std::size_t(std::max_element(positions.begin(), positions.end(), [&](const glm::vec3& a, const glm::vec3& b) {
+                       return glm::dot(a, direction) < glm::dot(b, direction);
+                     }) - positions.begin());
+}
+
+}  // namespace
+
+TEST_CASE("the local feature size is half the thickness or half the gap", "[fit][density]") {
+  const WeldedMesh sphere = sphereMesh();
+  const float radius = glm::length(sphere.positions[0]);
+  SECTION("a sphere: its radius everywhere, and no vertex denser than uniform") {
+    const TargetSurface target(sphere.positions, sphere.triangles);
+    for (float size : localFeatureSize(target)) CHECK(size == Approx(radius).epsilon(0.02));
+    for (double d : featureSizeDensity(target, 1280)) CHECK(d == 1.0);
+  }
+  SECTION("a flat ellipsoid: half its thickness at the middle, and denser there") {
+    std::vector<glm::vec3> flat = sphere.positions;
+    for (glm::vec3& p : flat) p.z *= 0.05f;
+    const TargetSurface target(flat, sphere.triangles);
+    const std::size_t top = extreme(flat, {0, 0, 1});
+    CHECK(localFeatureSize(target)[top] == Approx(0.05 * radius).epsilon(0.05));
+    // h = sqrt(4 A / (sqrt(3) 1280)) with A about 2 pi r^2 gives (h / (1.5 * 0.05 r))^2 = 2.
+    CHECK(featureSizeDensity(target, 1280)[top] == Approx(2.0).epsilon(0.15));
+  }
+  SECTION("two spheres 0.2 radii apart: half the gap where they face each other") {
+    std::vector<glm::vec3> positions = sphere.positions;
+    std::vector<glm::uvec3> triangles = sphere.triangles;
+    const auto n = std::uint32_t(positions.size());
+    for (const glm::vec3& p : sphere.positions) positions.push_back(p + glm::vec3(2.2f * radius, 0, 0));
+    for (const glm::uvec3& t : sphere.triangles) triangles.push_back(t + glm::uvec3(n));
+    const TargetSurface target(positions, triangles);
+    const std::size_t facing = extreme(sphere.positions, {1, 0, 0});
+    CHECK(localFeatureSize(target)[facing] == Approx(0.1 * radius).epsilon(0.05));
+  }
+}
+
+TEST_CASE("feature density puts more vertices on the cow's thin parts than uniform density", "[fit][density]") {
+  FitOptions uniform, feature;
+  uniform.density = DensityMode::Uniform;
+  feature.density = DensityMode::Feature;
+  // The coverage repair moves vertices onto the tips of thin parts under either density (it
+  // closes gaps, whatever the density asked for): off, so that the count shows the density's
+  // own effect.
+  uniform.finishCoverageRounds = feature.finishCoverageRounds = 0;
+  const test::FitRun a = test::runFitJob("sphere:L3", test::cgalMesh("cow").string(), uniform);
+  const test::FitRun b = test::runFitJob("sphere:L3", test::cgalMesh("cow").string(), feature);
+  // Vertices on thin parts: on target faces where the density asks for at least `threshold`
+  // times the uniform one (the template's 1,280 faces spread evenly would be that much too large).
+  const TargetSurface& target = *a.prepared.target;
+  const std::vector<double> density = featureSizeDensity(target, a.prepared.problem.triangles.size());
+  auto onThinParts = [&](const test::FitRun& run, double threshold) {
+    std::size_t count = 0;
+    for (const glm::vec3& p : run.outcome.positions) {
+      const TargetPoint q = target.closest(p);
+      const glm::uvec3 t = target.triangles()[q.face];
+      count += std::max({density[t.x], density[t.y], density[t.z]}) >= threshold;
+    }
+    return count;
+  };
+  // Measured: 147 -> 155 vertices where the density is at least 2, 109 -> 120 at 4, 17 -> 27 at
+  // 32 (the tail and the horns' tips). The finish's relaxation moves vertices only locally, so
+  // the gain is largest on the thinnest parts, where the faces were the most too large.
+  INFO("uniform " << onThinParts(a, 32.0) << ", feature " << onThinParts(b, 32.0) << " at 32; " << onThinParts(a, 4.0)
+                  << " and " << onThinParts(b, 4.0) << " at 4");
+  CHECK(onThinParts(b, 32.0) >= onThinParts(a, 32.0) * 5 / 4);
+  CHECK(onThinParts(b, 4.0) > onThinParts(a, 4.0));
+  CHECK(b.outcome.report["parameters"]["density"] == "feature");
+  CHECK(b.outcome.report["finish"]["feature_density"]["denser_target_vertices"].get<std::size_t>() > 0);
+  CHECK(b.quality.flippedFaces <= a.quality.flippedFaces + 2);
+}
