@@ -68,6 +68,7 @@ struct FitOptions {
   double finishSphereEta = -1.0;  // selections of the learning on the sphere per vertex; -1 = automatic
   int finishCoverageRounds = 10;  // passes of the coverage repair after the lift (0: none)
   int finishRefinePasses = 6;     // local refinements around faces still bad after the repairs (0: none)
+  int finishRetries = 2;          // attempts again from a tilted turn while faces are left bad (0: none)
 
   bool verbose = false;
 };

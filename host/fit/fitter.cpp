@@ -230,6 +230,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     finishOptions.seed = options.seed;
     finishOptions.coverageRepairRounds = options.finishCoverageRounds;
     finishOptions.refinePasses = options.finishRefinePasses;
+    finishOptions.retries = options.finishRetries;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;
@@ -239,8 +240,7 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     if (density == DensityMode::Feature) {
       std::vector<double> feature = featureSizeDensity(target, problem.triangles.size());
       const std::size_t denser = std::size_t(std::count_if(feature.begin(), feature.end(), [](double d) { return d > 1.0; }));
-      featureDensity = {{"denser_target_vertices", denser},
-                                   {"max", *std::max_element(feature.begin(), feature.end())}};
+      featureDensity = {{"denser_target_vertices", denser}, {"max", *std::max_element(feature.begin(), feature.end())}};
       // Nowhere thin: exactly the uniform fit (not one with factors of 1 that differ in the last bit).
       if (denser > 0) targetDensity = std::move(feature);
     }
@@ -257,7 +257,8 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
                                       {"sphere_eta", finishOptions.sphereEta},
                                       {"flip_repair_rounds", finishOptions.flipRepairRounds},
                                       {"coverage_repair_rounds", finishOptions.coverageRepairRounds},
-                                      {"refine_passes", finishOptions.refinePasses}};
+                                      {"refine_passes", finishOptions.refinePasses},
+                                      {"retries", finishOptions.retries}};
     std::fill(state.anchored.begin(), state.anchored.end(), std::uint8_t(1));
   } else if (options.method == FitMethod::Sdm) {
     // A point cloud has no faces to map onto the sphere: untangle on its local planes instead.

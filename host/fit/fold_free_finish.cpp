@@ -2,11 +2,13 @@
 
 #include <Eigen/Dense>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <random>
 #include <utility>
 
 #include "param/star_shape.h"
@@ -102,6 +104,24 @@ glm::dmat3 bestRotation(std::span<const dvec3> a, std::span<const dvec3> b, std:
   return out;
 }
 
+// The turn tilted by kRetryTilt degrees about an axis drawn from (seed, attempt): another start
+// for a retry, still close to the learned correspondences.
+constexpr double kRetryTilt = 8.0;
+glm::dmat3 tilted(const glm::dmat3& turn, std::uint64_t seed, int attempt) {
+  std::mt19937_64 random(seed * 0x9e3779b97f4a7c15ull + std::uint64_t(attempt));
+  std::normal_distribution<double> gauss;
+  dvec3 axis(gauss(random), gauss(random), gauss(random));
+  axis = glm::length(axis) > 0.0 ? glm::normalize(axis) : dvec3(0.0, 0.0, 1.0);
+  const double angle = kRetryTilt * 3.14159265358979323846 / 180.0, c = std::cos(angle), s = std::sin(angle);
+  // Rodrigues: R = c I + s [axis]x + (1 - c) axis axis^T (column-major).
+  glm::dmat3 r(c);
+  r += (1.0 - c) * glm::outerProduct(axis, axis);
+  r[1][0] -= s * axis.z, r[2][0] += s * axis.y;
+  r[0][1] += s * axis.z, r[2][1] -= s * axis.x;
+  r[0][2] -= s * axis.y, r[1][2] += s * axis.x;
+  return r * turn;
+}
+
 }  // namespace
 
 FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles,
@@ -155,178 +175,207 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   std::vector<double> turnWeights(n, 1.0);
   for (const FinishFeature& f : features) turnWeights[f.vertex] = double(n);
   const glm::dmat3 rotation = bestRotation(own, learnedOnSphere, turnWeights);
-  LiftedMesh mesh;
-  mesh.sphere.resize(n);
-  for (std::size_t v = 0; v < n; ++v) mesh.sphere[v] = glm::normalize(rotation * own[v]);
-
-  // The learning again, on the sphere, where every move keeps the faces positive: it carries the
-  // template's vertices to where the target's control points are.
-  started = Clock::now();
-  std::vector<dvec3> pointsOnSphere(control.size());
-  tbb::parallel_for(std::size_t(0), control.size(), [&](std::size_t i) {
-    const TargetPoint p = target.closest(control.positions[i]);
-    pointsOnSphere[i] = atlas.toSphere(p.face, glm::dvec3(p.bary));
-  });
-  std::vector<SphereFeature> sphereFeatures;
-  for (const FinishFeature& f : features) sphereFeatures.push_back({f.vertex, learnedOnSphere[f.vertex]});
-  SphereLearningOptions learning;
-  learning.selections = std::size_t(options.sphereEta * double(n));
-  learning.sigmaStart = options.sphereSigma;
-  learning.seed = options.seed;
-  // Off by default: with a nearly area-preserving target map the turned start is already spread
-  // like the control points, and the learning's own distortions cost more than they bring.
-  const SphereLearningResult learned2 =
-      learning.selections > 0 ? learnOnSphere(topology, triangles, mesh.sphere, pointsOnSphere, options.selectionWeights,
-                                              sphereFeatures, learning, progress)
-                              : SphereLearningResult{};
-  result.report["sphere_learning"] = {{"selections", learned2.selections}, {"moves", learned2.moves},
-                                      {"shortened", learned2.shortened}, {"refused", learned2.refused},
-                                      {"seconds", learned2.seconds},
-                                      {"inverted_on_sphere", countInvertedOnSphere(mesh.sphere, triangles)}};
-  mesh.at.resize(n);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { mesh.at[v] = atlas.locateAnywhere(mesh.sphere[v]); });
-  liftAll(atlas, mesh);
-
-  started = Clock::now();
-  LiftedRelaxOptions relax;
-  relax.lambda = options.lambda;
-  relax.pull = options.pull;
-  // In rounds, so that the reference sizes follow the faces as they move over the target.
-  constexpr int kRound = 5;
-  LiftedRelaxResult relaxed;
-  ReferenceShapes reference;
-  for (int done = 0; done < options.sweeps; done += kRound) {
-    reference = referenceFor(mesh);
-    if (done == 0 && !options.targetDensity.empty()) {
-      const auto [lo, hi] = std::minmax_element(reference.area.begin(), reference.area.end());
-      result.report["reference_area_range"] = {*lo, *hi};
-    }
-    relax.sweeps = std::min(kRound, options.sweeps - done);
-    relax.pullSweeps = std::max(0, options.pullSweeps - done);
-    const LiftedRelaxResult round = relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh,
-                                                relax, progress);
-    relaxed.sweeps += round.sweeps;
-    relaxed.seconds += round.seconds;
-    relaxed.invertedOnSphere = round.invertedOnSphere;
-  }
-  // Feature vertices go exactly onto their points on the sphere, as soon as that keeps their
-  // faces positive; the others relax around them, harder pulled, until all are there.
-  std::vector<std::uint8_t> pinned(n, 0);
-  int featureRounds = 0;
-  for (; featureRounds < 20 && !features.empty(); ++featureRounds) {
-    bool all = true;
-    for (const FinishFeature& f : features) {
-      if (pinned[f.vertex]) continue;
-      const dvec3 before = mesh.sphere[f.vertex];
-      mesh.sphere[f.vertex] = learnedOnSphere[f.vertex];
-      bool positive = true;
-      for (std::uint32_t face : topology.faces(f.vertex)) {
-        const glm::uvec3 t = triangles[face];
-        positive = positive && clearlyPositiveOnSphere(mesh.sphere[t.x], mesh.sphere[t.y], mesh.sphere[t.z]);
-      }
-      if (positive) {
-        pinned[f.vertex] = 1;
-        mesh.at[f.vertex] = atlas.locateAnywhere(mesh.sphere[f.vertex]);
-      } else {
-        mesh.sphere[f.vertex] = before;
-        all = false;
-      }
-    }
-    if (all) break;
-    for (double& b : boost) b = b > 1.0 ? b * 4.0 : b;
-    relax.sweeps = kRound;
-    relax.pullSweeps = 0;
-    relaxLifted(atlas, topology, triangles, reference, pinned, learnedOnSphere, boost, mesh, relax, progress);
-  }
-  liftAll(atlas, mesh);
-  result.report["feature_rounds"] = featureRounds;
-  // Repairs after the lift. Faces still flipped or intersecting: their vertices move on the
-  // sphere (faces kept positive) to where the faces around them agree with the target and cross
-  // no other. Parts of the target that no face comes near (tips of thin parts) and faces that
-  // stand off it: the vertices around them move to close the gap, no face getting more flipped
-  // or crossing more. The flip repair then looks again where those moves opened room.
-  FlipRepairResult flips;
-  bool firstFlipPass = true;
-  auto repairFlipsOnce = [&](RepairMoves moves = RepairMoves::onSphere) {
-    const FlipRepairResult pass = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds, moves);
-    if (std::exchange(firstFlipPass, false))
-      flips.flippedBefore = pass.flippedBefore, flips.intersectingBefore = pass.intersectingBefore;
-    flips.flippedAfter = pass.flippedAfter, flips.intersectingAfter = pass.intersectingAfter;
-    flips.remaining = pass.remaining;
-    flips.moves += pass.moves, flips.rounds += pass.rounds, flips.seconds += pass.seconds;
+  // Everything from the turn on is one attempt. When it leaves faces flipped or crossing, it is
+  // tried again from the turn tilted a little (`retries` times at most), and the attempt with the
+  // fewest is kept: which faces are left at the end turns on small differences (docs/results.md).
+  struct Attempt {
+    LiftedMesh mesh;
+    std::vector<std::uint8_t> pinned;
+    ReferenceShapes reference;
+    std::size_t bad = 0;  // flipped, degenerate or crossing faces, as the flip repair last counted them
+    nlohmann::json report;
   };
-  CoverageRepairResult coverage;
-  bool firstCoveragePass = true;
-  auto repairCoverageOnce = [&](std::span<const std::uint8_t> held) {
-    CoverageRepairOptions coverageOptions;
-    coverageOptions.rounds = options.coverageRepairRounds;
-    coverageOptions.seed = options.seed;
-    const CoverageRepairResult pass = repairCoverage(atlas, topology, triangles, target, held, mesh, coverageOptions);
-    if (std::exchange(firstCoveragePass, false)) coverage.samples = pass.samples, coverage.uncoveredBefore = pass.uncoveredBefore;
-    coverage.uncoveredAfter = pass.uncoveredAfter;
-    coverage.moves += pass.moves, coverage.rounds += pass.rounds, coverage.seconds += pass.seconds;
-    return pass.moves;
-  };
-  if (options.flipRepairRounds > 0) repairFlipsOnce();
-  if (options.coverageRepairRounds > 0 && repairCoverageOnce(pinned) > 0 && options.flipRepairRounds > 0) repairFlipsOnce();
-  // Faces still bad where the template is too coarse for the target: smaller faces around them
-  // (local_refinement.h), tried a few ways; a pass is kept only if it leaves fewer bad faces.
-  int refinePasses = 0, refineKept = 0;
-  std::vector<std::uint8_t> refined(n, 0);  // vertices that kept passes moved
-  const auto refineStarted = Clock::now();
-  if (options.flipRepairRounds > 0) {
-    for (int pass = 0, stale = 0; pass < options.refinePasses && !flips.remaining.empty() && stale < 3; ++pass) {
-      const LiftedMesh before = mesh;
+  auto attempt = [&](const glm::dmat3& turn) {
+    Attempt out;
+    nlohmann::json& report = out.report;
+    LiftedMesh& mesh = out.mesh;
+    mesh.sphere.resize(n);
+    for (std::size_t v = 0; v < n; ++v) mesh.sphere[v] = glm::normalize(turn * own[v]);
+
+    // The learning again, on the sphere, where every move keeps the faces positive: it carries the
+    // template's vertices to where the target's control points are.
+    started = Clock::now();
+    std::vector<dvec3> pointsOnSphere(control.size());
+    tbb::parallel_for(std::size_t(0), control.size(), [&](std::size_t i) {
+      const TargetPoint p = target.closest(control.positions[i]);
+      pointsOnSphere[i] = atlas.toSphere(p.face, glm::dvec3(p.bary));
+    });
+    std::vector<SphereFeature> sphereFeatures;
+    for (const FinishFeature& f : features) sphereFeatures.push_back({f.vertex, learnedOnSphere[f.vertex]});
+    SphereLearningOptions learning;
+    learning.selections = std::size_t(options.sphereEta * double(n));
+    learning.sigmaStart = options.sphereSigma;
+    learning.seed = options.seed;
+    // Off by default: with a nearly area-preserving target map the turned start is already spread
+    // like the control points, and the learning's own distortions cost more than they bring.
+    const SphereLearningResult learned2 =
+        learning.selections > 0 ? learnOnSphere(topology, triangles, mesh.sphere, pointsOnSphere, options.selectionWeights,
+                                                sphereFeatures, learning, progress)
+                                : SphereLearningResult{};
+    report["sphere_learning"] = {{"selections", learned2.selections}, {"moves", learned2.moves},
+                                        {"shortened", learned2.shortened}, {"refused", learned2.refused},
+                                        {"seconds", learned2.seconds},
+                                        {"inverted_on_sphere", countInvertedOnSphere(mesh.sphere, triangles)}};
+    mesh.at.resize(n);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { mesh.at[v] = atlas.locateAnywhere(mesh.sphere[v]); });
+    liftAll(atlas, mesh);
+
+    started = Clock::now();
+    LiftedRelaxOptions relax;
+    relax.lambda = options.lambda;
+    relax.pull = options.pull;
+    // In rounds, so that the reference sizes follow the faces as they move over the target.
+    constexpr int kRound = 5;
+    LiftedRelaxResult relaxed;
+    ReferenceShapes& reference = out.reference;
+    for (int done = 0; done < options.sweeps; done += kRound) {
+      reference = referenceFor(mesh);
+      if (done == 0 && !options.targetDensity.empty()) {
+        const auto [lo, hi] = std::minmax_element(reference.area.begin(), reference.area.end());
+        report["reference_area_range"] = {*lo, *hi};
+      }
+      relax.sweeps = std::min(kRound, options.sweeps - done);
+      relax.pullSweeps = std::max(0, options.pullSweeps - done);
+      const LiftedRelaxResult round = relaxLifted(atlas, topology, triangles, reference, {}, learnedOnSphere, boost, mesh,
+                                                  relax, progress);
+      relaxed.sweeps += round.sweeps;
+      relaxed.seconds += round.seconds;
+      relaxed.invertedOnSphere = round.invertedOnSphere;
+    }
+    // Feature vertices go exactly onto their points on the sphere, as soon as that keeps their
+    // faces positive; the others relax around them, harder pulled, until all are there.
+    std::vector<std::uint8_t>& pinned = out.pinned;
+    pinned.assign(n, 0);
+    int featureRounds = 0;
+    for (; featureRounds < 20 && !features.empty(); ++featureRounds) {
+      bool all = true;
+      for (const FinishFeature& f : features) {
+        if (pinned[f.vertex]) continue;
+        const dvec3 before = mesh.sphere[f.vertex];
+        mesh.sphere[f.vertex] = learnedOnSphere[f.vertex];
+        bool positive = true;
+        for (std::uint32_t face : topology.faces(f.vertex)) {
+          const glm::uvec3 t = triangles[face];
+          positive = positive && clearlyPositiveOnSphere(mesh.sphere[t.x], mesh.sphere[t.y], mesh.sphere[t.z]);
+        }
+        if (positive) {
+          pinned[f.vertex] = 1;
+          mesh.at[f.vertex] = atlas.locateAnywhere(mesh.sphere[f.vertex]);
+        } else {
+          mesh.sphere[f.vertex] = before;
+          all = false;
+        }
+      }
+      if (all) break;
+      for (double& b : boost) b = b > 1.0 ? b * 4.0 : b;
+      relax.sweeps = kRound;
+      relax.pullSweeps = 0;
+      relaxLifted(atlas, topology, triangles, reference, pinned, learnedOnSphere, boost, mesh, relax, progress);
+    }
+    liftAll(atlas, mesh);
+    report["feature_rounds"] = featureRounds;
+    // Repairs after the lift. Faces still flipped or intersecting: their vertices move on the
+    // sphere (faces kept positive) to where the faces around them agree with the target and cross
+    // no other. Parts of the target that no face comes near (tips of thin parts) and faces that
+    // stand off it: the vertices around them move to close the gap, no face getting more flipped
+    // or crossing more. The flip repair then looks again where those moves opened room.
+    FlipRepairResult flips;
+    bool firstFlipPass = true;
+    auto repairFlipsOnce = [&](RepairMoves moves = RepairMoves::onSphere) {
+      const FlipRepairResult pass = repairFlips(atlas, topology, triangles, target, pinned, mesh, options.flipRepairRounds, moves);
+      if (std::exchange(firstFlipPass, false))
+        flips.flippedBefore = pass.flippedBefore, flips.intersectingBefore = pass.intersectingBefore;
+      flips.flippedAfter = pass.flippedAfter, flips.intersectingAfter = pass.intersectingAfter;
+      flips.remaining = pass.remaining;
+      flips.moves += pass.moves, flips.rounds += pass.rounds, flips.seconds += pass.seconds;
+    };
+    CoverageRepairResult coverage;
+    bool firstCoveragePass = true;
+    auto repairCoverageOnce = [&](std::span<const std::uint8_t> held) {
+      CoverageRepairOptions coverageOptions;
+      coverageOptions.rounds = options.coverageRepairRounds;
+      coverageOptions.seed = options.seed;
+      const CoverageRepairResult pass = repairCoverage(atlas, topology, triangles, target, held, mesh, coverageOptions);
+      if (std::exchange(firstCoveragePass, false)) coverage.samples = pass.samples, coverage.uncoveredBefore = pass.uncoveredBefore;
+      coverage.uncoveredAfter = pass.uncoveredAfter;
+      coverage.moves += pass.moves, coverage.rounds += pass.rounds, coverage.seconds += pass.seconds;
+      return pass.moves;
+    };
+    if (options.flipRepairRounds > 0) repairFlipsOnce();
+    if (options.coverageRepairRounds > 0 && repairCoverageOnce(pinned) > 0 && options.flipRepairRounds > 0) repairFlipsOnce();
+    // Faces still bad where the template is too coarse for the target: smaller faces around them
+    // (local_refinement.h), tried a few ways; a pass is kept only if it leaves fewer bad faces.
+    int refinePasses = 0, refineKept = 0;
+    std::vector<std::uint8_t> refined(n, 0);  // vertices that kept passes moved
+    const auto refineStarted = Clock::now();
+    if (options.flipRepairRounds > 0) {
+      for (int pass = 0, stale = 0; pass < options.refinePasses && !flips.remaining.empty() && stale < 3; ++pass) {
+        const LiftedMesh before = mesh;
+        const FlipRepairResult kept = flips;
+        LocalRefinement refinement;
+        refinement.rings = 3 + 2 * (pass % 3);
+        refinement.shrink = 0.25 / double(1 + pass % 2);
+        const std::vector<std::uint8_t> region = refineAround(atlas, topology, triangles, referenceFor(mesh), flips.remaining,
+                                                              pinned, refinement, relax, mesh, progress);
+        repairFlipsOnce();
+        ++refinePasses;
+        if (flips.flippedAfter + flips.intersectingAfter < kept.flippedAfter + kept.intersectingAfter) {
+          ++refineKept, stale = 0;
+          for (std::size_t v = 0; v < n; ++v) refined[v] |= region[v];
+        } else {
+          mesh = before;
+          flips.flippedAfter = kept.flippedAfter, flips.intersectingAfter = kept.intersectingAfter;
+          flips.remaining = kept.remaining;
+          ++stale;
+        }
+      }
+      // Its seconds include the flip repairs it runs (also summed in flip_repair.seconds).
+      report["refinement"] = {{"passes", refinePasses}, {"kept", refineKept}, {"seconds", secondsSince(refineStarted)}};
+    }
+    // The refinement's relaxation may have drawn vertices off tips again: the coverage repair
+    // looks again there.
+    if (refineKept > 0 && options.coverageRepairRounds > 0) {
+      std::vector<std::uint8_t> held(n);
+      for (std::size_t v = 0; v < n; ++v) held[v] = !refined[v] || pinned[v];
+      if (repairCoverageOnce(held) > 0) repairFlipsOnce();
+    }
+    // Last, faces the sphere's moves could not mend (a long face across a sharp rim, a sliver
+    // along a thin sheet): their vertices may move anywhere on the target near their ring.
+    if (options.flipRepairRounds > 0 && !flips.remaining.empty()) {
       const FlipRepairResult kept = flips;
-      LocalRefinement refinement;
-      refinement.rings = 3 + 2 * (pass % 3);
-      refinement.shrink = 0.25 / double(1 + pass % 2);
-      const std::vector<std::uint8_t> region = refineAround(atlas, topology, triangles, referenceFor(mesh), flips.remaining,
-                                                            pinned, refinement, relax, mesh, progress);
-      repairFlipsOnce();
-      ++refinePasses;
-      if (flips.flippedAfter + flips.intersectingAfter < kept.flippedAfter + kept.intersectingAfter) {
-        ++refineKept, stale = 0;
-        for (std::size_t v = 0; v < n; ++v) refined[v] |= region[v];
-      } else {
-        mesh = before;
-        flips.flippedAfter = kept.flippedAfter, flips.intersectingAfter = kept.intersectingAfter;
-        flips.remaining = kept.remaining;
-        ++stale;
-      }
+      repairFlipsOnce(RepairMoves::onSurface);
+      report["surface_repair"] = {{"flipped_before", kept.flippedAfter}, {"intersecting_before", kept.intersectingAfter},
+                                         {"flipped_after", flips.flippedAfter}, {"intersecting_after", flips.intersectingAfter},
+                                         {"moves", flips.moves - kept.moves}, {"seconds", flips.seconds - kept.seconds}};
     }
-    // Its seconds include the flip repairs it runs (also summed in flip_repair.seconds).
-    result.report["refinement"] = {{"passes", refinePasses}, {"kept", refineKept}, {"seconds", secondsSince(refineStarted)}};
+    if (options.coverageRepairRounds > 0)
+      report["coverage_repair"] = {{"samples", coverage.samples}, {"uncovered_before", coverage.uncoveredBefore},
+                                          {"uncovered_after", coverage.uncoveredAfter}, {"moves", coverage.moves},
+                                          {"rounds", coverage.rounds}, {"seconds", coverage.seconds}};
+    if (options.flipRepairRounds > 0)
+      report["flip_repair"] = {{"flipped_before", flips.flippedBefore}, {"flipped_after", flips.flippedAfter},
+                                      {"intersecting_before", flips.intersectingBefore},
+                                      {"intersecting_after", flips.intersectingAfter}, {"moves", flips.moves},
+                                      {"rounds", flips.rounds}, {"seconds", flips.seconds}};
+    progress.done("relaxing");
+    report["relax"] = {{"sweeps", relaxed.sweeps},
+                              {"inverted_on_sphere", relaxed.invertedOnSphere},
+                              {"seconds", relaxed.seconds}};
+    out.bad = flips.flippedAfter + flips.intersectingAfter;
+    return out;
+  };
+  Attempt best = attempt(rotation);
+  nlohmann::json attempts = nlohmann::json::array({best.bad});
+  for (int k = 1; k <= options.retries && best.bad > 0; ++k) {
+    Attempt next = attempt(tilted(rotation, options.seed, k));
+    attempts.push_back(next.bad);
+    if (next.bad < best.bad) best = std::move(next);
   }
-  // The refinement's relaxation may have drawn vertices off tips again: the coverage repair
-  // looks again there.
-  if (refineKept > 0 && options.coverageRepairRounds > 0) {
-    std::vector<std::uint8_t> held(n);
-    for (std::size_t v = 0; v < n; ++v) held[v] = !refined[v] || pinned[v];
-    if (repairCoverageOnce(held) > 0) repairFlipsOnce();
-  }
-  // Last, faces the sphere's moves could not mend (a long face across a sharp rim, a sliver
-  // along a thin sheet): their vertices may move anywhere on the target near their ring.
-  if (options.flipRepairRounds > 0 && !flips.remaining.empty()) {
-    const FlipRepairResult kept = flips;
-    repairFlipsOnce(RepairMoves::onSurface);
-    result.report["surface_repair"] = {{"flipped_before", kept.flippedAfter}, {"intersecting_before", kept.intersectingAfter},
-                                       {"flipped_after", flips.flippedAfter}, {"intersecting_after", flips.intersectingAfter},
-                                       {"moves", flips.moves - kept.moves}, {"seconds", flips.seconds - kept.seconds}};
-  }
-  if (options.coverageRepairRounds > 0)
-    result.report["coverage_repair"] = {{"samples", coverage.samples}, {"uncovered_before", coverage.uncoveredBefore},
-                                        {"uncovered_after", coverage.uncoveredAfter}, {"moves", coverage.moves},
-                                        {"rounds", coverage.rounds}, {"seconds", coverage.seconds}};
-  if (options.flipRepairRounds > 0)
-    result.report["flip_repair"] = {{"flipped_before", flips.flippedBefore}, {"flipped_after", flips.flippedAfter},
-                                    {"intersecting_before", flips.intersectingBefore},
-                                    {"intersecting_after", flips.intersectingAfter}, {"moves", flips.moves},
-                                    {"rounds", flips.rounds}, {"seconds", flips.seconds}};
-  progress.done("relaxing");
-  result.report["relax"] = {{"sweeps", relaxed.sweeps},
-                            {"inverted_on_sphere", relaxed.invertedOnSphere},
-                            {"seconds", relaxed.seconds}};
+  result.report.update(best.report);
+  result.report["attempts"] = {{"bad_faces", attempts}, {"retries", options.retries}};
+  const LiftedMesh& mesh = best.mesh;
+  const std::vector<std::uint8_t>& pinned = best.pinned;
+  const ReferenceShapes& reference = best.reference;
 
   result.positions.resize(n);
   std::vector<std::uint32_t> hints(n);

@@ -47,6 +47,7 @@ struct FinishOptions {
   int refinePasses = 6;      // local refinements around faces the flip repair leaves bad (0: none)
   int coverageRepairRounds = 10;  // passes over the vertices around parts of the target left uncovered (0: none)
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
+  int retries = 2;           // attempts again from a tilted turn while faces are left flipped or crossing (0: none)
 };
 
 struct FinishResult {

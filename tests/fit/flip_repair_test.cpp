@@ -3,6 +3,8 @@
 // never add a degenerate face, and report what `sdm eval` then measures.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "fit/fit_support.h"
 #include "support/test_support.h"
 
@@ -44,4 +46,24 @@ TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[
   CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == surface["flipped_after"].get<std::size_t>());
   CHECK(run.quality.selfIntersectingPairs == surface["intersecting_after"].get<std::size_t>());
   for (const glm::vec3& p : run.outcome.positions) CHECK(run.prepared.target->closest(p).distance <= 1e-5f * run.quality.targetDiagonal);
+}
+
+TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and the best attempt is kept", "[fit][repair]") {
+  // CGAL's cow onto the capped cylinder, seed 3: the first attempt leaves 2 flipped faces.
+  FitOptions options;
+  options.seed = 3;
+  const test::FitRun run = test::runFitJob(test::cgalMesh("cow").string(), "cylinder", options);
+  const nlohmann::json& attempts = run.outcome.report["finish"]["attempts"];
+  INFO(attempts.dump());
+  const std::vector<std::size_t> bad = attempts["bad_faces"];
+  REQUIRE(bad.size() == 3);  // the first and the 2 retries (none reached 0)
+  CHECK(bad.front() > 0);
+  const std::size_t best = *std::min_element(bad.begin(), bad.end());
+  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == best);
+  CHECK(best < bad.front());
+  // Without retries: the first attempt only.
+  options.finishRetries = 0;
+  const test::FitRun once = test::runFitJob(test::cgalMesh("cow").string(), "cylinder", options);
+  CHECK(once.outcome.report["finish"]["attempts"]["bad_faces"].size() == 1);
+  CHECK(once.quality.flippedFaces + once.quality.degenerateFaces + once.quality.selfIntersectingPairs == bad.front());
 }

@@ -75,6 +75,10 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--finish-refine-passes", f.finishRefinePasses,
                       "Local refinements around faces still flipped or crossing after the repairs (0: none; default 6)")
       ->check(CLI::NonNegativeNumber);
+  command->add_option("--finish-retries", f.finishRetries,
+                      "Attempts of the finish again, from a slightly tilted start, while faces are left flipped or crossing "
+                      "(the best is kept; 0: none; default 2)")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--write-target", o->writeTarget, "Also write the target as placed (primitives: the tessellation used)");
   command->add_option("--preview", o->preview, "Write a PNG: the template as placed | the fit | the fit coloured by error");
   command->add_option("--progress", o->progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
