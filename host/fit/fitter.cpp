@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 
 #include "fit/competitive_learning.h"
 #include "fit/curvature.h"
@@ -148,6 +149,14 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     features.push_back({f.vertex, std::nullopt, f.point});
   }
   const std::vector<double> weights = selectionWeights(target, options, features.size(), nullptr);
+  // The finish's map of the target onto the sphere depends on the target only: it is computed on
+  // a thread of its own while the learning runs (much of it is sequential), in silence.
+  std::future<TargetSphereMap> targetMap;
+  if (options.method == FitMethod::Sdm && !target.isPointCloud())
+    targetMap = std::async(std::launch::async, [&target] {
+      SilentProgress silent;
+      return targetSphereMap(target, silent);
+    });
   const WeightedSampler sampler(weights);
   const LearningContext context{topology, target, backend, controlGrid, sampler, features, featurePoints, featureNormals};
   phases["setup"] = secondsSince(setupStarted);
@@ -231,6 +240,8 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
     finishOptions.coverageRepairRounds = options.finishCoverageRounds;
     finishOptions.refinePasses = options.finishRefinePasses;
     finishOptions.retries = options.finishRetries;
+    const TargetSphereMap map = targetMap.get();
+    finishOptions.targetMap = &map;
     finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
     const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
     finishOptions.selectionWeights = controlWeights;

@@ -124,6 +124,14 @@ glm::dmat3 tilted(const glm::dmat3& turn, std::uint64_t seed, int attempt) {
 
 }  // namespace
 
+TargetSphereMap targetSphereMap(const TargetSurface& target, ProgressSink& progress) {
+  const auto started = Clock::now();
+  TargetSphereMap map;
+  map.sphere = sphereMapOf(target.positions(), target.triangles(), map.radial, progress);
+  map.seconds = secondsSince(started);
+  return map;
+}
+
 FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles,
                             const MeshTopology& topology, std::span<const glm::vec3> learned, const TargetSurface& target,
                             std::span<const FinishFeature> features, const FinishOptions& options, ProgressSink& progress) {
@@ -131,11 +139,13 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   const std::size_t n = rest.size();
   const ControlPoints& control = target.controlPoints();
   auto started = Clock::now();
-  bool targetRadial = false;
-  const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(),
-                             sphereMapOf(target.positions(), target.triangles(), targetRadial, progress));
-  result.report["target_sphere_map"] = {{"method", targetRadial ? "radial" : "progressive embedding"},
-                                        {"seconds", secondsSince(started)}};
+  // The fitter usually has it ready (computed while the learning ran).
+  const TargetSphereMap computed = options.targetMap ? TargetSphereMap{} : targetSphereMap(target, progress);
+  const TargetSphereMap& map = options.targetMap ? *options.targetMap : computed;
+  const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(), map.sphere);
+  result.report["target_sphere_map"] = {{"method", map.radial ? "radial" : "progressive embedding"},
+                                        {"seconds", map.seconds},
+                                        {"alongside_learning", options.targetMap != nullptr}};
   // The learning's correspondences on the target's sphere.
   started = Clock::now();
   std::vector<dvec3> learnedOnSphere(n);

@@ -22,6 +22,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/progress.h"
 #include "fit/target_surface.h"
 #include "geometry/mesh_topology.h"
@@ -32,6 +34,16 @@ struct FinishFeature {
   std::uint32_t vertex;
   glm::vec3 point;
 };
+
+/// The target's map onto the sphere that the finish works through: radial projection when that is
+/// one-to-one and spreads area nearly evenly, else the progressive embedding. It depends on the
+/// target only, so the fitter computes it while the learning runs.
+struct TargetSphereMap {
+  std::vector<glm::dvec3> sphere;  // per target vertex
+  bool radial = false;
+  double seconds = 0.0;
+};
+TargetSphereMap targetSphereMap(const TargetSurface& target, ProgressSink& progress);
 
 struct FinishOptions {
   double sphereEta = 0.0;    // selections of the learning on the sphere, per template vertex (0: none)
@@ -47,6 +59,7 @@ struct FinishOptions {
   int refinePasses = 6;      // local refinements around faces the flip repair leaves bad (0: none)
   int coverageRepairRounds = 10;  // passes over the vertices around parts of the target left uncovered (0: none)
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
+  const TargetSphereMap* targetMap = nullptr;  // computed by the finish when not given
   int retries = 2;           // attempts again from a tilted turn while faces are left flipped or crossing (0: none)
 };
 
