@@ -41,6 +41,10 @@ TEST_CASE("fit refuses what it cannot fit", "[fit][bad-input]") {
   SECTION("an unknown method") {
     expectRefusal(runSdm("fit sphere:L2 ellipsoid -o " + out + " --method magic"), "magic");
   }
+  SECTION("an unknown density, or the feature density without the finish it acts in") {
+    expectRefusal(runSdm("fit sphere:L2 ellipsoid -o " + out + " --density dense"), "--density: unknown mode 'dense'");
+    expectRefusal(runSdm("fit sphere:L2 ellipsoid -o " + out + " --density feature --method paper"), "only --method sdm has");
+  }
   CHECK_FALSE(std::filesystem::exists(dir / "out.glb"));
 }
 
