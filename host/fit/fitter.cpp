@@ -150,10 +150,11 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
   }
   const std::vector<double> weights = selectionWeights(target, options, features.size(), nullptr);
   // The finish's map of the target onto the sphere depends on the target only: it is computed on
-  // a thread of its own while the learning runs (much of it is sequential), in silence.
+  // a thread of its own while the learning runs (much of it is sequential), in silence. With one
+  // thread asked for, it waits for the finish instead.
   std::future<TargetSphereMap> targetMap;
   if (options.method == FitMethod::Sdm && !target.isPointCloud())
-    targetMap = std::async(std::launch::async, [&target] {
+    targetMap = std::async(options.threads == 1 ? std::launch::deferred : std::launch::async, [&target] {
       SilentProgress silent;
       return targetSphereMap(target, silent);
     });
