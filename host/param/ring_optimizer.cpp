@@ -27,8 +27,6 @@ struct FaceJacobian {
   dmat2 j, ja, jb;
 };
 
-bool clearlyPositive(const RingFace& face, const dvec2& x) { return clearlyPositiveInChart(face, x); }
-
 FaceJacobian jacobianAt(const RingFace& face, const dvec2& x) {
   dvec2 q[3] = {face.corners[0], face.corners[1], face.corners[2]};
   q[face.corner] = x;
