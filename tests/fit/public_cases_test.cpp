@@ -7,10 +7,14 @@
 
 using namespace sdm;
 
-TEST_CASE("sphere level 5 onto bunny00 meets the issue's targets (seed 1)", "[fit][large]") {
+namespace {
+
+// The issue's targets for a template fitted onto a CGAL mesh: 0 flipped, 0 crossing and 0
+// degenerate faces, coverage >= 99.5 %, p95 <= 0.3 % and max <= 2 % of the diagonal, face list kept.
+void checkIssueTargets(const std::string& templateInput, const std::string& cgalName) {
   FitOptions options;
   options.seed = 1;
-  const test::FitRun run = test::runFitJob("sphere:L5", test::cgalMesh("bunny00").string(), options);
+  const test::FitRun run = test::runFitJob(templateInput, test::cgalMesh(cgalName).string(), options);
   const QualityReport& q = run.quality;
   INFO(q.toJson().dump());
   CHECK(q.flippedFaces == 0);
@@ -22,19 +26,14 @@ TEST_CASE("sphere level 5 onto bunny00 meets the issue's targets (seed 1)", "[fi
   CHECK(run.prepared.problem.triangles == run.prepared.welded.triangles);
 }
 
+}  // namespace
+
+TEST_CASE("sphere level 5 onto bunny00 meets the issue's targets (seed 1)", "[fit][large]") {
+  checkIssueTargets("sphere:L5", "bunny00");
+}
+
 TEST_CASE("sphere level 4 onto the cow meets the issue's targets (seed 1)", "[fit][large]") {
-  // Seed 1 and 2 meet them all; seeds 3-6 leave 0-4 flipped faces or 8 crossing pairs, where the
-  // cow's own surface crosses itself (the tail's root and tip; docs/results.md).
-  FitOptions options;
-  options.seed = 1;
-  const test::FitRun run = test::runFitJob("sphere:L4", test::cgalMesh("cow").string(), options);
-  const QualityReport& q = run.quality;
-  INFO(q.toJson().dump());
-  CHECK(q.flippedFaces == 0);
-  CHECK(q.selfIntersectingPairs == 0);
-  CHECK(q.degenerateFaces == 0);
-  CHECK(q.coverage >= 0.995);
-  CHECK(q.outputToTarget.p95 <= 0.003 * q.targetDiagonal);
-  CHECK(q.outputToTarget.max <= 0.02 * q.targetDiagonal);
-  CHECK(run.prepared.problem.triangles == run.prepared.welded.triangles);
+  // Seeds 1-3 meet them all; seeds 4-6 leave 1-4 flipped faces, on the tail, where the cow's own
+  // surface crosses itself (docs/results.md).
+  checkIssueTargets("sphere:L4", "cow");
 }
