@@ -39,8 +39,7 @@ std::vector<double> selectionWeights(const TargetSurface& target, const FitOptio
   double meanArea = 0.0;
   for (std::size_t i = 0; i < control.size(); ++i) meanArea += control.areas[i];
   meanArea /= double(std::max<std::size_t>(control.size(), 1));
-  if (resolvedDensity(options.density, options.method, target.isPointCloud()) == DensityMode::Curvature &&
-      !target.isPointCloud()) {
+  if (options.density == DensityMode::Curvature && !target.isPointCloud()) {
     const MeshTopology topology(target.positions().size(), target.triangles());
     const std::vector<float> vertexCurvature = absoluteMeanCurvature(target.positions(), target.triangles(), topology);
     std::vector<float> curvature(control.size());
