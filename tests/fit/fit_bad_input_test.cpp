@@ -67,3 +67,24 @@ TEST_CASE("fit writes the template's content, a report, and never overwrites inp
   const CommandResult again = runSdm("fit " + shellQuote(output.string()) + " ellipsoid -o " + shellQuote(output.string()));
   CHECK(again.exitCode == 2);
 }
+
+TEST_CASE("the fit's report lists the faces left bad by index, as eval --list-defects does", "[fit]") {
+  // Plain Kohonen leaves flipped and crossing faces on this small case.
+  const auto dir = scratchDir("fit-defects");
+  const auto output = dir / "som.glb", report = dir / "report.json";
+  const CommandResult r = runSdm("fit sphere:L2 ellipsoid -o " + shellQuote(output.string()) + " --report " +
+                                 shellQuote(report.string()) + " --method som --seed 3");
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  const nlohmann::json quality = nlohmann::json::parse(readFile(report))["quality"];
+  REQUIRE(quality["flipped_faces"].get<std::size_t>() > 0);
+  REQUIRE(quality["self_intersecting_pairs"].get<std::size_t>() > 0);
+  CHECK(quality["flipped_face_list"].size() == quality["flipped_faces"].get<std::size_t>());
+  CHECK(quality["self_intersecting_pair_list"].size() == quality["self_intersecting_pairs"].get<std::size_t>());
+  const CommandResult eval = runSdm("eval " + shellQuote(output.string()) + " --target ellipsoid --list-defects --json");
+  INFO(eval.err);
+  REQUIRE(eval.exitCode == 0);
+  const nlohmann::json measured = nlohmann::json::parse(eval.out);
+  CHECK(measured["flipped_face_list"] == quality["flipped_face_list"]);
+  CHECK(measured["self_intersecting_pair_list"] == quality["self_intersecting_pair_list"]);
+}

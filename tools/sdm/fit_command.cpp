@@ -138,6 +138,9 @@ void addFitCommand(CLI::App& app) {
       report["backend"]["selected"] = backendDescription;
       report["quality"] = quality.toJson();
       report["quality"]["seconds"] = evalSeconds;
+      // Which faces are left bad, by index, so a user can find them without measuring again.
+      report["quality"]["flipped_face_list"] = quality.flippedFaceList;
+      report["quality"]["self_intersecting_pair_list"] = quality.selfIntersectingPairList;
       report["wall_seconds"] = seconds;
       rusage usage{};
       getrusage(RUSAGE_SELF, &usage);
