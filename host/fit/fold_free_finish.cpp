@@ -69,10 +69,15 @@ double radialAreaSpread(std::span<const glm::vec3> positions, std::span<const gl
 // cannot move enough vertices onto the parts the projection shrinks (a cylinder's caps).
 constexpr double kRadialAreaSpread = 2.0;
 
+// The target's sphere map is nearly area-preserving, so that every part of the target, thin ones
+// too, gets its share of the sphere and so of the template's vertices.
+constexpr double kTargetMapLambda = 30.0;
+
 // A surface's sphere map: radial projection when that is one-to-one (star-shaped about its
-// centroid) and spreads area nearly evenly, else the progressive embedding.
-std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles, bool& radial,
-                               ProgressSink& progress) {
+// centroid) and spreads area nearly evenly, else the progressive embedding with area weight
+// `lambda`.
+std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles, double lambda,
+                               bool& radial, ProgressSink& progress) {
   const glm::vec3 centre = areaCentroid(positions, triangles);
   radial = isStarShaped(positions, triangles, centre);
   if (radial) {
@@ -83,8 +88,10 @@ std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<c
     radial = false;
   }
   SphereMapOptions options;
-  // Full-resolution sweeps make the map more area-preserving, which the fit needs at thin parts;
-  // small meshes can afford many (about a million vertex moves in all).
+  options.lambda = lambda;
+  // Full-resolution sweeps bring the map nearer its energy's minimum (the target's: nearer area
+  // preservation, which the fit needs at thin parts); small meshes can afford many (about a
+  // million vertex moves in all).
   options.finalSweeps = int(std::clamp<std::size_t>(1000000 / std::max<std::size_t>(positions.size(), 1), 20, 200));
   return embedOnSphere(positions, triangles, options, progress).positions;
 }
@@ -127,7 +134,7 @@ glm::dmat3 tilted(const glm::dmat3& turn, std::uint64_t seed, int attempt) {
 TargetSphereMap targetSphereMap(const TargetSurface& target, ProgressSink& progress) {
   const auto started = Clock::now();
   TargetSphereMap map;
-  map.sphere = sphereMapOf(target.positions(), target.triangles(), map.radial, progress);
+  map.sphere = sphereMapOf(target.positions(), target.triangles(), kTargetMapLambda, map.radial, progress);
   map.seconds = secondsSince(started);
   return map;
 }
@@ -144,6 +151,7 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   const TargetSphereMap& map = options.targetMap ? *options.targetMap : computed;
   const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(), map.sphere);
   result.report["target_sphere_map"] = {{"method", map.radial ? "radial" : "progressive embedding"},
+                                        {"lambda", kTargetMapLambda},
                                         {"seconds", map.seconds},
                                         {"alongside_learning", options.targetMap != nullptr}};
   // The learning's correspondences on the target's sphere.
@@ -176,10 +184,14 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     return referenceShapes(rest, triangles, target.area(), factor);
   };
 
-  // A valid start: the template's own sphere map, turned to match the learned correspondences.
+  // A valid start: the template's own sphere map, turned to match the learned correspondences. It
+  // is made with the relaxation's own area weight, not the target map's: an area-preserving map
+  // of a thin template part (a tail) must stretch the faces where it joins the body by a hundred
+  // times, which no local relaxation undoes, whereas the fit has no need to keep that part's area.
   bool templateRadial = false;
-  const std::vector<dvec3> own = sphereMapOf(rest, triangles, templateRadial, progress);
+  const std::vector<dvec3> own = sphereMapOf(rest, triangles, options.lambda, templateRadial, progress);
   result.report["template_sphere_map"] = {{"method", templateRadial ? "radial" : "progressive embedding"},
+                                          {"lambda", options.lambda},
                                           {"seconds", secondsSince(started)}};
   // Feature vertices dominate the turn: a consistent set of features is then nearly met at once.
   std::vector<double> turnWeights(n, 1.0);

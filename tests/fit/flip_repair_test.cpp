@@ -32,11 +32,11 @@ TEST_CASE("the repair after the lift removes flipped and self-intersecting faces
 }
 
 TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[fit][repair]") {
-  // CGAL's cow onto the capped cylinder, seed 2: faces across the rim stay flipped after the
-  // moves on the sphere, and the repair on the target moves vertices off their sphere places.
+  // Sphere level 4 onto CGAL's cow, seed 1: one face at the tail stays flipped after the moves on
+  // the sphere, and the repair on the target turns it by moving vertices off their sphere places.
   FitOptions options;
-  options.seed = 2;
-  const test::FitRun run = test::runFitJob(test::cgalMesh("cow").string(), "cylinder", options);
+  options.seed = 1;
+  const test::FitRun run = test::runFitJob("sphere:L4", test::cgalMesh("cow").string(), options);
   const nlohmann::json& surface = run.outcome.report["finish"]["surface_repair"];
   INFO(surface.dump());
   REQUIRE(surface.is_object());
@@ -49,21 +49,22 @@ TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[
 }
 
 TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and the best attempt is kept", "[fit][repair]") {
-  // CGAL's cow onto the capped cylinder, seed 3: the first attempt leaves 2 flipped faces.
+  // Sphere level 3 onto CGAL's camel, seed 1: the first attempt leaves a flipped face at a leg,
+  // the first retry none, so no second retry is made.
   FitOptions options;
-  options.seed = 3;
-  const test::FitRun run = test::runFitJob(test::cgalMesh("cow").string(), "cylinder", options);
+  options.seed = 1;
+  const std::string camel = test::cgalMesh("camel").string();
+  const test::FitRun run = test::runFitJob("sphere:L3", camel, options);
   const nlohmann::json& attempts = run.outcome.report["finish"]["attempts"];
   INFO(attempts.dump());
   const std::vector<std::size_t> bad = attempts["bad_faces"];
-  REQUIRE(bad.size() == 3);  // the first and the 2 retries (none reached 0)
+  REQUIRE(bad.size() == 2);
   CHECK(bad.front() > 0);
-  const std::size_t best = *std::min_element(bad.begin(), bad.end());
-  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == best);
-  CHECK(best < bad.front());
+  CHECK(bad.back() == 0);
+  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == 0);
   // Without retries: the first attempt only.
   options.finishRetries = 0;
-  const test::FitRun once = test::runFitJob(test::cgalMesh("cow").string(), "cylinder", options);
+  const test::FitRun once = test::runFitJob("sphere:L3", camel, options);
   CHECK(once.outcome.report["finish"]["attempts"]["bad_faces"].size() == 1);
   CHECK(once.quality.flippedFaces + once.quality.degenerateFaces + once.quality.selfIntersectingPairs == bad.front());
 }
