@@ -69,9 +69,12 @@ double radialAreaSpread(std::span<const glm::vec3> positions, std::span<const gl
 // cannot move enough vertices onto the parts the projection shrinks (a cylinder's caps).
 constexpr double kRadialAreaSpread = 2.0;
 
-// The target's sphere map is nearly area-preserving, so that every part of the target, thin ones
-// too, gets its share of the sphere and so of the template's vertices.
-constexpr double kTargetMapLambda = 30.0;
+// The target's sphere map keeps area well, so that every part of the target, thin ones too, gets
+// its share of the sphere and so of the template's vertices (the feature density then adds more
+// where the target is thinner than the faces). Not to the last: with 30 instead, the map of
+// bunny00 keeps its ears' area by stretching faces at their rims 30 times, and fits of sphere L5
+// leave a flipped face there (docs/results.md).
+constexpr double kTargetMapLambda = 10.0;
 
 // A surface's sphere map: radial projection when that is one-to-one (star-shaped about its
 // centroid) and spreads area nearly evenly, else the progressive embedding with area weight

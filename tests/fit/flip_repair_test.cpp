@@ -32,10 +32,12 @@ TEST_CASE("the repair after the lift removes flipped and self-intersecting faces
 }
 
 TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[fit][repair]") {
-  // Sphere level 4 onto CGAL's cow, seed 1: one face at the tail stays flipped after the moves on
-  // the sphere, and the repair on the target turns it by moving vertices off their sphere places.
+  // Sphere level 4 onto CGAL's cow, seed 4, one attempt: faces at the tail, where the cow crosses
+  // itself, stay bad after the moves on the sphere, and the repair on the target moves vertices
+  // off their sphere places there.
   FitOptions options;
-  options.seed = 1;
+  options.seed = 4;
+  options.finishRetries = 0;
   const test::FitRun run = test::runFitJob("sphere:L4", test::cgalMesh("cow").string(), options);
   const nlohmann::json& surface = run.outcome.report["finish"]["surface_repair"];
   INFO(surface.dump());
@@ -49,12 +51,12 @@ TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[
 }
 
 TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and the best attempt is kept", "[fit][repair]") {
-  // Sphere level 3 onto CGAL's camel, seed 1: the first attempt leaves a flipped face at a leg,
-  // the first retry none, so no second retry is made.
+  // CGAL's cow onto the capped cylinder, seed 1: the first attempt leaves a flipped face, the
+  // first retry none, so no second retry is made.
   FitOptions options;
   options.seed = 1;
-  const std::string camel = test::cgalMesh("camel").string();
-  const test::FitRun run = test::runFitJob("sphere:L3", camel, options);
+  const std::string cow = test::cgalMesh("cow").string();
+  const test::FitRun run = test::runFitJob(cow, "cylinder", options);
   const nlohmann::json& attempts = run.outcome.report["finish"]["attempts"];
   INFO(attempts.dump());
   const std::vector<std::size_t> bad = attempts["bad_faces"];
@@ -64,7 +66,7 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == 0);
   // Without retries: the first attempt only.
   options.finishRetries = 0;
-  const test::FitRun once = test::runFitJob("sphere:L3", camel, options);
+  const test::FitRun once = test::runFitJob(cow, "cylinder", options);
   CHECK(once.outcome.report["finish"]["attempts"]["bad_faces"].size() == 1);
   CHECK(once.quality.flippedFaces + once.quality.degenerateFaces + once.quality.selfIntersectingPairs == bad.front());
 }

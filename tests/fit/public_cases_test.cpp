@@ -53,8 +53,8 @@ TEST_CASE("sphere level 5 onto bunny00 meets the issue's targets (seed 1)", "[fi
 }
 
 TEST_CASE("sphere level 4 onto the cow meets the issue's targets (seed 1)", "[fit][large]") {
-  // Seeds 1-3 meet them all; seeds 4-6 leave 1-4 flipped faces, on the tail, where the cow's own
-  // surface crosses itself (docs/results.md).
+  // Seeds 1-6 but 4 meet them all; seed 4 leaves 2 flipped faces and 11 crossing pairs on the
+  // tail, where the cow's own surface crosses itself (docs/results.md).
   checkIssueTargets("sphere:L4", "cow");
 }
 
@@ -64,6 +64,6 @@ TEST_CASE("bunny00 onto the sphere meets the issue's targets (seed 1)", "[fit][l
 
 TEST_CASE("the cow onto the capped cylinder meets the issue's targets (seed 1)", "[fit][large]") {
   // Seeds 1-6 all do since the template's sphere map is made with the relaxation's area weight
-  // (docs/fitting.md, step 2).
+  // (docs/fitting.md, step 2); seeds 1, 3 and 4 on the first retry.
   checkOnPrimitive("cow", "cylinder");
 }
