@@ -67,7 +67,7 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--eta1", f.eta1, "Learning restarts after foldovers (paper method)");
   command->add_option("--finish-sweeps", f.finishSweeps, "Relaxation sweeps of the fold-free finish (default automatic)");
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
-  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy");
+  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy, and of the template's own sphere map (default 1)");
   command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere");
   command->add_option("--finish-coverage-rounds", f.finishCoverageRounds,
                       "Passes of the repair that closes gaps between the fit and the target (0: none; default 10)")
