@@ -200,6 +200,23 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   std::vector<double> turnWeights(n, 1.0);
   for (const FinishFeature& f : features) turnWeights[f.vertex] = double(n);
   const glm::dmat3 rotation = bestRotation(own, learnedOnSphere, turnWeights);
+  // The learning on the sphere's inputs, the same for every attempt. Off by default: with an
+  // area-keeping target map the turned start is already spread like the control points, and the
+  // learning's own distortions cost more than they bring.
+  SphereLearningOptions learning;
+  learning.selections = std::size_t(options.sphereEta * double(n));
+  learning.sigmaStart = options.sphereSigma;
+  learning.seed = options.seed;
+  std::vector<dvec3> pointsOnSphere;
+  std::vector<SphereFeature> sphereFeatures;
+  if (learning.selections > 0) {
+    pointsOnSphere.resize(control.size());
+    tbb::parallel_for(std::size_t(0), control.size(), [&](std::size_t i) {
+      const TargetPoint p = target.closest(control.positions[i]);
+      pointsOnSphere[i] = atlas.toSphere(p.face, glm::dvec3(p.bary));
+    });
+    for (const FinishFeature& f : features) sphereFeatures.push_back({f.vertex, learnedOnSphere[f.vertex]});
+  }
   // Everything from the turn on is one attempt. When it leaves faces flipped or crossing, it is
   // tried again from the turn tilted a little (`retries` times at most), and the attempt with the
   // fewest is kept: which faces are left at the end turns on small differences (docs/results.md).
@@ -219,28 +236,14 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
 
     // The learning again, on the sphere, where every move keeps the faces positive: it carries the
     // template's vertices to where the target's control points are.
-    started = Clock::now();
-    std::vector<dvec3> pointsOnSphere(control.size());
-    tbb::parallel_for(std::size_t(0), control.size(), [&](std::size_t i) {
-      const TargetPoint p = target.closest(control.positions[i]);
-      pointsOnSphere[i] = atlas.toSphere(p.face, glm::dvec3(p.bary));
-    });
-    std::vector<SphereFeature> sphereFeatures;
-    for (const FinishFeature& f : features) sphereFeatures.push_back({f.vertex, learnedOnSphere[f.vertex]});
-    SphereLearningOptions learning;
-    learning.selections = std::size_t(options.sphereEta * double(n));
-    learning.sigmaStart = options.sphereSigma;
-    learning.seed = options.seed;
-    // Off by default: with a nearly area-preserving target map the turned start is already spread
-    // like the control points, and the learning's own distortions cost more than they bring.
     const SphereLearningResult learned2 =
         learning.selections > 0 ? learnOnSphere(topology, triangles, mesh.sphere, pointsOnSphere, options.selectionWeights,
                                                 sphereFeatures, learning, progress)
                                 : SphereLearningResult{};
     report["sphere_learning"] = {{"selections", learned2.selections}, {"moves", learned2.moves},
-                                        {"shortened", learned2.shortened}, {"refused", learned2.refused},
-                                        {"seconds", learned2.seconds},
-                                        {"inverted_on_sphere", countInvertedOnSphere(mesh.sphere, triangles)}};
+                                 {"shortened", learned2.shortened}, {"refused", learned2.refused},
+                                 {"seconds", learned2.seconds},
+                                 {"inverted_on_sphere", countInvertedOnSphere(mesh.sphere, triangles)}};
     mesh.at.resize(n);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { mesh.at[v] = atlas.locateAnywhere(mesh.sphere[v]); });
     liftAll(atlas, mesh);
@@ -370,22 +373,22 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
       const FlipRepairResult kept = flips;
       repairFlipsOnce(RepairMoves::onSurface);
       report["surface_repair"] = {{"flipped_before", kept.flippedAfter}, {"intersecting_before", kept.intersectingAfter},
-                                         {"flipped_after", flips.flippedAfter}, {"intersecting_after", flips.intersectingAfter},
-                                         {"moves", flips.moves - kept.moves}, {"seconds", flips.seconds - kept.seconds}};
+                                  {"flipped_after", flips.flippedAfter}, {"intersecting_after", flips.intersectingAfter},
+                                  {"moves", flips.moves - kept.moves}, {"seconds", flips.seconds - kept.seconds}};
     }
     if (options.coverageRepairRounds > 0)
       report["coverage_repair"] = {{"samples", coverage.samples}, {"uncovered_before", coverage.uncoveredBefore},
-                                          {"uncovered_after", coverage.uncoveredAfter}, {"moves", coverage.moves},
-                                          {"rounds", coverage.rounds}, {"seconds", coverage.seconds}};
+                                   {"uncovered_after", coverage.uncoveredAfter}, {"moves", coverage.moves},
+                                   {"rounds", coverage.rounds}, {"seconds", coverage.seconds}};
     if (options.flipRepairRounds > 0)
       report["flip_repair"] = {{"flipped_before", flips.flippedBefore}, {"flipped_after", flips.flippedAfter},
-                                      {"intersecting_before", flips.intersectingBefore},
-                                      {"intersecting_after", flips.intersectingAfter}, {"moves", flips.moves},
-                                      {"rounds", flips.rounds}, {"seconds", flips.seconds}};
+                               {"intersecting_before", flips.intersectingBefore},
+                               {"intersecting_after", flips.intersectingAfter}, {"moves", flips.moves},
+                               {"rounds", flips.rounds}, {"seconds", flips.seconds}};
     progress.done("relaxing");
     report["relax"] = {{"sweeps", relaxed.sweeps},
-                              {"inverted_on_sphere", relaxed.invertedOnSphere},
-                              {"seconds", relaxed.seconds}};
+                       {"inverted_on_sphere", relaxed.invertedOnSphere},
+                       {"seconds", relaxed.seconds}};
     out.bad = flips.flippedAfter + flips.intersectingAfter;
     return out;
   };
