@@ -148,7 +148,8 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   FinishResult result;
   const std::size_t n = rest.size();
   const ControlPoints& control = target.controlPoints();
-  auto started = Clock::now();
+  const auto finishStarted = Clock::now();
+  auto started = finishStarted;
   // The fitter usually has it ready (computed while the learning ran).
   const TargetSphereMap computed = options.targetMap ? TargetSphereMap{} : targetSphereMap(target, progress);
   const TargetSphereMap& map = options.targetMap ? *options.targetMap : computed;
@@ -434,7 +435,7 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   // On a primitive, the exact surface (the lift lies on its tessellation).
   if (target.isExact())
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { result.positions[v] = target.closest(result.positions[v]).point; });
-  result.report["seconds"] = secondsSince(started);
+  result.report["seconds"] = secondsSince(finishStarted);  // the whole finish, every attempt
   return result;
 }
 
