@@ -12,13 +12,6 @@ enum class FaceState : std::uint8_t { Good, Flipped, Degenerate };
 
 }  // namespace
 
-bool isDegenerateTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  const double twiceArea = glm::length(glm::cross(b - a, c - a));
-  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-  // Written so that NaN (and a repeated vertex, area 0) come out degenerate.
-  return !(twiceArea > 1e-6 * longest * longest);
-}
-
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                         const TargetSurface& target) {
   std::vector<FaceState> states(triangles.size(), FaceState::Good);

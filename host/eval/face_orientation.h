@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "fit/target_surface.h"
+#include "geometry/triangle_geometry.h"
 
 namespace sdm {
 
@@ -15,10 +16,6 @@ struct FaceOrientation {
   std::vector<std::uint32_t> flipped;  // ascending face indices
   std::size_t degenerate = 0;          // faces without a usable normal, never counted as flipped
 };
-
-/// True when the triangle repeats a vertex or is thinner than 1e-6 of its longest edge (the rule
-/// of `sdm info`, mesh_report.cpp): its normal's direction is then not defined in float.
-bool isDegenerateTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 
 /// Flipped: (b - a) x (c - a) . n <= 0, where n is the target's outward normal at
 /// target.closest(centroid). Parallel over faces.

@@ -3,6 +3,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+
 namespace sdm {
 
 struct ClosestOnTriangle {
@@ -29,6 +31,15 @@ inline glm::vec3 triangleNormal(const glm::vec3& a, const glm::vec3& b, const gl
   const glm::vec3 n = triangleAreaVector(a, b, c);
   const float length = glm::length(n);
   return length > 0.0f ? n / length : glm::vec3(0.0f);
+}
+
+/// True when the triangle repeats a vertex or is thinner than 1e-6 of its longest edge: its
+/// normal's direction is then not defined in float. The one rule of `sdm info`, the fit's quality
+/// figures and the target preparation. Written so that NaN comes out degenerate too.
+inline bool isDegenerateTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const double twiceArea = glm::length(glm::cross(b - a, c - a));
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  return !(twiceArea > 1e-6 * longest * longest);
 }
 
 }  // namespace sdm

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "geometry/triangle_geometry.h"
 #include "mesh/weld.h"
 
 namespace sdm {
@@ -41,17 +42,19 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
 
 bool isFinite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-// A face is degenerate when it repeats a vertex or is so thin that its orientation is not defined
-// in float precision (height below 1e-6 of its longest edge).
-bool isDegenerate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  const double twiceArea = glm::length(glm::cross(b - a, c - a));
-  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-  return !(twiceArea > 1e-6 * longest * longest);
+// The mesh as its indices say, every vertex its own.
+WeldedMesh asIndexed(const Mesh& mesh) {
+  WeldedMesh indexed{mesh.positions, mesh.triangles, {}};
+  indexed.welding.toWelded.resize(mesh.positions.size());
+  std::iota(indexed.welding.toWelded.begin(), indexed.welding.toWelded.end(), 0u);
+  indexed.welding.firstFileVertex = indexed.welding.toWelded;
+  return indexed;
 }
 
 class Inspector {
  public:
-  Inspector(const Mesh& mesh) : mesh_(mesh), welded_(weld(mesh)) {}
+  Inspector(const Mesh& mesh, MeshIdentity identity)
+      : mesh_(mesh), welded_(identity == MeshIdentity::ByPosition ? weld(mesh) : asIndexed(mesh)) {}
 
   MeshReport run() {
     report_.vertices = mesh_.positions.size();
@@ -99,7 +102,7 @@ class Inspector {
     for (std::size_t f = 0; f < welded_.triangles.size(); ++f) {
       const glm::uvec3 t = welded_.triangles[f];
       const bool repeats = t.x == t.y || t.y == t.z || t.z == t.x;
-      const bool thin = !repeats && isDegenerate(welded_.positions[t.x], welded_.positions[t.y], welded_.positions[t.z]);
+      const bool thin = !repeats && isDegenerateTriangle(welded_.positions[t.x], welded_.positions[t.y], welded_.positions[t.z]);
       if (repeats || thin) {
         if (report_.degenerateFaces++ == 0) firstBad = f;
       }
@@ -261,7 +264,7 @@ class Inspector {
 
 double MeshReport::diagonal() const { return glm::length(glm::dvec3(boundsMax) - glm::dvec3(boundsMin)); }
 
-MeshReport inspectMesh(const Mesh& mesh) { return Inspector(mesh).run(); }
+MeshReport inspectMesh(const Mesh& mesh, MeshIdentity identity) { return Inspector(mesh, identity).run(); }
 
 std::string firstProblemLine(const MeshReport& report, const std::string& label) {
   if (report.problems.empty()) return {};

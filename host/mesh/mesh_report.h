@@ -42,8 +42,13 @@ struct MeshReport {
   double diagonal() const;
 };
 
+/// Which vertices are one: those at one position (a file's split vertices, welded as the fit
+/// welds them), or only those with one index (a surface made in memory, where two vertices may
+/// touch without being joined, e.g. a pinch that orienting split apart).
+enum class MeshIdentity { ByPosition, ByIndex };
+
 /// Inspects a mesh. Never throws on bad geometry: everything wrong ends up in `problems`.
-MeshReport inspectMesh(const Mesh& mesh);
+MeshReport inspectMesh(const Mesh& mesh, MeshIdentity identity = MeshIdentity::ByPosition);
 
 /// "FILE: what is wrong (where)" for the first problem, or an empty string when fittable.
 std::string firstProblemLine(const MeshReport& report, const std::string& label);
