@@ -32,6 +32,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(Vulkan REQUIRED)
+# CGAL (header-only; gmp and mpfr) for target preparation: soup repair, hole filling, handle
+# cutting, alpha wrapping, point-cloud normals and Poisson reconstruction. Its config would
+# otherwise warn that it prefers a Release build, which is already the default here.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE ON)
+find_package(CGAL 5.5 REQUIRED)
+include(CGAL_Eigen3_support)
+include(CGAL_TBB_support)
+find_package(meshoptimizer REQUIRED)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

@@ -1,0 +1,66 @@
+#pragma once
+// Every tuned number of the target preparation, with its unit and the reason for its value.
+#include <array>
+#include <cstddef>
+
+namespace sdm {
+
+/// Neighbours (points) over which a cloud's average spacing is measured: the nearest ring.
+inline constexpr unsigned kSpacingNeighbours = 6;
+/// Neighbours (points) over which a point's distance to the cloud is judged for outliers: enough
+/// that a small clump of outliers does not vouch for itself.
+inline constexpr unsigned kOutlierNeighbours = 16;
+/// A point whose mean distance to its neighbours exceeds this many average spacings lies off the
+/// sampled surface (measured: 4 keeps all but 0.2 % of a clean scan and drops most outliers spread
+/// through its bounding box).
+inline constexpr double kOutlierSpacings = 4.0;
+/// A point farther than this many average spacings from the reconstructed surface is an outlier
+/// of the data (it is not fitted, and coverage does not count it).
+inline constexpr double kOutlierSurfaceSpacings = 6.0;
+/// Neighbours (points) of the jet fits that estimate normals and smooth points, and of the
+/// spanning tree that orients normals: CGAL's recommended 18.
+inline constexpr unsigned kNormalNeighbours = 18;
+/// Poisson meshing criteria (CGAL's defaults): facet angle bound in degrees, facet radius and
+/// approximation distance in average spacings.
+inline constexpr double kPoissonAngleDegrees = 20.0;
+inline constexpr double kPoissonRadiusSpacings = 30.0;
+inline constexpr double kPoissonDistanceSpacings = 0.375;
+/// Points (count) above which a cloud is subsampled before reconstruction: the surface needs no
+/// more, and reconstruction time grows with the count.
+inline constexpr std::size_t kMaxReconstructionPoints = 60000;
+/// Share of points whose normals the spanning tree may leave unoriented before the cloud counts
+/// as not one closed sheet (several scans, a height field) and is wrapped instead.
+inline constexpr double kMaxUnorientedShare = 0.02;
+/// Share of the surface area that pieces other than the largest may hold and still be left out of
+/// the closed surface (loose bits of a scan); with more, all pieces are wrapped together.
+inline constexpr double kMaxDroppedAreaShare = 0.01;
+/// Vertices (count) up to which handles are cut: the shortest-cycle search visits every vertex.
+inline constexpr std::size_t kMaxHandleCutVertices = 30000;
+/// Base points (count) from which the shortest cycle around a handle is searched: the shortest
+/// cycle through one of them is at most about two base-point spacings longer than the shortest.
+inline constexpr std::size_t kHandleCutBasePoints = 64;
+/// Alpha of the wraps tried, as the target's diagonal divided by these, finest first: the finest
+/// that gives one genus-0 piece is kept.
+inline constexpr std::array<double, 5> kWrapAlphaDivisors{60.0, 40.0, 30.0, 20.0, 15.0};
+/// Share of the data points that may lie farther than alpha outside the largest piece of a wrap
+/// (the pieces around stray fragments are dropped with them).
+inline constexpr double kMaxUncoveredShare = 0.005;
+/// The wrap's offset as a share of its alpha (the ratio CGAL's examples use).
+inline constexpr double kWrapOffsetShare = 1.0 / 30.0;
+/// Triangles (count) above which the proxy is simplified: the sphere maps and the finish cost
+/// grow with the proxy, and a fit of 10,000-40,000 vertices needs no finer one.
+inline constexpr std::size_t kMaxProxyTriangles = 200000;
+/// Triangles (count) of a simplified proxy: about CGAL's bunny00, on which a sphere:L5 fit is fast.
+inline constexpr std::size_t kSimplifiedProxyTriangles = 60000;
+/// How far (share of the diagonal) a fit on a simplified proxy may lie from the full data: the
+/// simplifier's error bound, with room for the fit's own distance to the proxy.
+inline constexpr double kSimplifiedSnapReachShare = 0.01;
+/// A point within this many average spacings of a cloud's sample has data under it: a sampled
+/// surface has a sample within about one spacing of every point on it.
+inline constexpr double kCloudSupportSpacings = 3.0;
+/// Fewest finite points a target can have: four points span a volume.
+inline constexpr std::size_t kMinTargetPoints = 4;
+/// A cloud whose second principal extent is below this share of its first lies on one line.
+inline constexpr double kCollinearShare = 1e-6;
+
+}  // namespace sdm

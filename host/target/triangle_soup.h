@@ -1,0 +1,26 @@
+#pragma once
+// The plain form in which the target-preparation stages hand surfaces to one another: positions and
+// triangles, no topology assumed. Each CGAL stage converts it to its own structure inside its file.
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace sdm {
+
+struct TriangleSoup {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;  // counter-clockwise seen from outside, once oriented
+};
+
+/// Sum of the triangles' areas.
+double soupArea(const TriangleSoup& soup);
+
+/// The connected piece (triangles sharing vertices) of largest area, vertices renumbered; its
+/// share of the area in `areaShare`.
+TriangleSoup largestPiece(const TriangleSoup& soup, double& areaShare);
+
+/// Turns a closed surface's triangles outward if they face in (signed volume below zero).
+/// Returns whether it turned them.
+bool orientOutward(TriangleSoup& closed);
+
+}  // namespace sdm
