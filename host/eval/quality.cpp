@@ -2,9 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "eval/data_support.h"
 #include "eval/face_orientation.h"
 #include "eval/paper_error.h"
 #include "geometry/self_intersection.h"
@@ -59,6 +61,8 @@ nlohmann::json QualityReport::toJson() const {
   j["coverage"] = coverage;
   j["coverage_distance"] = coverageDistance;
   j["error_d"] = errorD;
+  j["measured_against"] = measuredAgainstData ? "data" : "target";
+  if (measuredAgainstData) j["vertices_without_data"] = verticesWithoutData;
   if (distortion) {
     j["distortion"] = {{"mean_angle_error_degrees", distortion->meanAngleError},
                        {"max_angle_error_degrees", distortion->maxAngleError},
@@ -74,15 +78,35 @@ nlohmann::json QualityReport::toJson() const {
 
 QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                               const TargetSurface& target, const QualityOptions& options,
-                              std::span<const glm::vec3> sourcePositions) {
+                              std::span<const glm::vec3> sourcePositions, const DataReference* reference) {
   if (!sourcePositions.empty() && sourcePositions.size() != positions.size())
     throw std::invalid_argument("evaluateQuality: " + std::to_string(sourcePositions.size()) + " source positions for " +
                                 std::to_string(positions.size()) + " vertices");
   QualityReport report;
   report.faces = triangles.size();
-  report.targetDiagonal = target.diagonal();
+  const TargetSurface* data = reference ? &reference->data : nullptr;
+  const TargetSurface& measured = data ? *data : target;
+  report.targetDiagonal = measured.diagonal();
+  report.measuredAgainstData = data != nullptr;
+  const std::optional<DataSupport> support = reference ? std::optional<DataSupport>(std::in_place, *reference) : std::nullopt;
 
   FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target);
+  if (support) {
+    // Over data, a face is judged against the data's normal; elsewhere against the proxy's.
+    const FaceOrientation againstData = classifyFaceOrientation(positions, triangles, *data);
+    std::vector<std::uint8_t> flippedOnProxy(triangles.size(), 0), flippedOnData(triangles.size(), 0);
+    for (std::uint32_t f : orientation.flipped) flippedOnProxy[f] = 1;
+    for (std::uint32_t f : againstData.flipped) flippedOnData[f] = 1;
+    std::vector<std::uint8_t> flipped(triangles.size(), 0);
+    tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
+      const glm::uvec3 t = triangles[f];
+      const glm::vec3 centroid = (positions[t.x] + positions[t.y] + positions[t.z]) / 3.0f;
+      flipped[f] = support->over(centroid) ? flippedOnData[f] : flippedOnProxy[f];
+    });
+    orientation.flipped.clear();
+    for (std::uint32_t f = 0; f < triangles.size(); ++f)
+      if (flipped[f]) orientation.flipped.push_back(f);
+  }
   report.flippedFaces = orientation.flipped.size();
   report.flippedFaceList = std::move(orientation.flipped);
   report.degenerateFaces = orientation.degenerate;
@@ -92,17 +116,27 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   report.selfIntersectingPairs = crossing.size();
   report.selfIntersectingPairList.assign(crossing.begin(), crossing.end());
 
-  // Output -> target: how far the mesh strays from the target.
-  const std::vector<glm::vec3> outputPoints =
+  // Output -> target: how far the mesh strays from the target (from the data, where data lies
+  // under the mesh).
+  std::vector<glm::vec3> outputPoints =
       verticesAndSamples(positions, triangles, options.samples, streamSeed(options.seed, SampleStream::Output));
-  const std::vector<float> toTarget = distancesOf(outputPoints, [&](const glm::vec3& p) { return target.closest(p).distance; });
+  if (support) {
+    std::vector<std::uint8_t> over(outputPoints.size(), 0);
+    tbb::parallel_for(std::size_t(0), outputPoints.size(), [&](std::size_t i) { over[i] = support->over(outputPoints[i]); });
+    report.verticesWithoutData = std::size_t(std::count(over.begin(), over.begin() + std::ptrdiff_t(positions.size()), std::uint8_t(0)));
+    std::vector<glm::vec3> supported;
+    for (std::size_t i = 0; i < outputPoints.size(); ++i)
+      if (over[i]) supported.push_back(outputPoints[i]);
+    outputPoints = std::move(supported);
+  }
+  const std::vector<float> toTarget = distancesOf(outputPoints, [&](const glm::vec3& p) { return measured.closest(p).distance; });
   report.outputToTarget = summarizeDistances(toTarget);
 
   // Target -> output: what of the target the mesh misses. A point cloud contributes its points;
   // an exact target's samples are moved from its tessellation onto the closed-form surface.
-  std::vector<glm::vec3> targetPoints = verticesAndSamples(target.positions(), target.triangles(), options.samples,
+  std::vector<glm::vec3> targetPoints = verticesAndSamples(measured.positions(), measured.triangles(), options.samples,
                                                            streamSeed(options.seed, SampleStream::Target));
-  if (target.isExact())
+  if (measured.isExact())
     tbb::parallel_for(std::size_t(0), targetPoints.size(), [&](std::size_t i) { targetPoints[i] = target.closest(targetPoints[i]).point; });
   const std::vector<float> toOutput =
       distancesOf(targetPoints, [&](const glm::vec3& p) { return outputScene.closestPoint(p).distance; });

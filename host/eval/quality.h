@@ -12,6 +12,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "eval/data_support.h"
 #include "eval/distance_stats.h"
 #include "eval/distortion.h"
 #include "fit/target_surface.h"
@@ -40,6 +41,11 @@ struct QualityReport {
   double errorD = 0;            // the paper's eq. 3 against the target's control points
   double targetDiagonal = 0;
   std::optional<Distortion> distortion;        // when a source mesh was given
+  // Against a prepared target's data (when evaluateQuality was given it): distances from the
+  // output count only where data lies under it, coverage counts the data's samples, and faces are
+  // judged against the data's normals there and against the proxy elsewhere.
+  bool measuredAgainstData = false;
+  std::size_t verticesWithoutData = 0;  // output vertices with no data under them
   std::vector<std::uint32_t> flippedFaceList;  // ascending, for renderers
   std::vector<std::pair<std::uint32_t, std::uint32_t>> selfIntersectingPairList;  // (f, g), f < g, ascending
 
@@ -48,11 +54,13 @@ struct QualityReport {
 };
 
 /// Measures the mesh (positions, triangles) against `target`. With `sourcePositions` (one per
-/// vertex, the same triangles), also the distortion from source to output. Parallel; the result
-/// depends only on the inputs and options.seed.
+/// vertex, the same triangles), also the distortion from source to output. With `data` (a
+/// prepared target's data; `target` is then its proxy), distances, coverage and orientation are
+/// measured against the data where there is data (docs/metrics.md). Parallel; the result depends
+/// only on the inputs and options.seed.
 QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                               const TargetSurface& target, const QualityOptions& options = {},
-                              std::span<const glm::vec3> sourcePositions = {});
+                              std::span<const glm::vec3> sourcePositions = {}, const DataReference* data = nullptr);
 
 /// |v - target.closest(v)| for every vertex (the fitter's "_ERROR" attribute).
 std::vector<float> vertexDistances(std::span<const glm::vec3> positions, const TargetSurface& target);

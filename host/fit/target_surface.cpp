@@ -94,7 +94,34 @@ TargetSurface::TargetSurface(std::vector<glm::vec3> positions, std::vector<glm::
   meanSpacing_ = std::sqrt(2.0f * area_ / (std::sqrt(3.0f) * float(controlPointCount)));
 }
 
-TargetSurface::TargetSurface(std::vector<glm::vec3> points, std::vector<glm::vec3> normals) : positions_(std::move(points)) {
+TargetSurface::TargetSurface(Open, std::vector<glm::vec3> positions, std::vector<glm::uvec3> triangles)
+    : positions_(std::move(positions)), triangles_(std::move(triangles)) {
+  computeBounds();
+  vertexNormals_ = angleWeightedNormals(positions_, triangles_);
+  scene_ = std::make_unique<TriangleScene>(positions_, triangles_);
+  std::vector<float> vertexAreas(positions_.size(), 0.0f);
+  std::vector<std::uint32_t> vertexFace(positions_.size(), 0);
+  double total = 0.0, edgeSum = 0.0;
+  for (std::uint32_t f = 0; f < triangles_.size(); ++f) {
+    const glm::uvec3 t = triangles_[f];
+    const double area = triangleArea(positions_[t.x], positions_[t.y], positions_[t.z]);
+    total += area;
+    for (int k = 0; k < 3; ++k) {
+      vertexAreas[t[k]] += float(area / 3.0), vertexFace[t[k]] = f;
+      edgeSum += glm::length(positions_[t[k]] - positions_[t[(k + 1) % 3]]);  // interior edges twice, as often as border ones once
+    }
+  }
+  area_ = float(total);
+  meanEdge_ = triangles_.empty() ? 0.0f : float(edgeSum / (3.0 * double(triangles_.size())));
+  meanSpacing_ = meanEdge_;
+  control_.positions = positions_;
+  control_.normals = vertexNormals_;
+  control_.areas = vertexAreas;
+  control_.faces = vertexFace;
+}
+
+TargetSurface::TargetSurface(std::vector<glm::vec3> points, std::vector<glm::vec3> normals, double spacing)
+    : positions_(std::move(points)) {
   computeBounds();
   vertexNormals_ = std::move(normals);
   for (glm::vec3& n : vertexNormals_) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0.0f, 0.0f, 1.0f);
@@ -103,6 +130,11 @@ TargetSurface::TargetSurface(std::vector<glm::vec3> points, std::vector<glm::vec
   // shape covering about half of it.
   area_ = (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x);
   meanSpacing_ = std::sqrt(2.0f * area_ / (std::sqrt(3.0f) * float(std::max<std::size_t>(positions_.size(), 1))));
+  if (spacing > 0.0) {
+    // The area a hexagonal arrangement of this spacing covers.
+    meanSpacing_ = float(spacing);
+    area_ = 0.5f * std::sqrt(3.0f) * meanSpacing_ * meanSpacing_ * float(positions_.size());
+  }
   meanEdge_ = meanSpacing_;
   cloudGrid_.build(positions_, 2.0f * meanSpacing_);
   control_.positions = positions_;
@@ -160,6 +192,7 @@ TargetPoint TargetSurface::closest(const glm::vec3& query) const {
 
 TargetPoint TargetSurface::project(const glm::vec3& query, std::uint32_t hint) const {
   if (isPointCloud()) return pointCloudQuery(query);
+  if (!walker_) return closest(query);
   const SurfaceHit hit = walker_->project(query, std::min<std::uint32_t>(hint, std::uint32_t(triangles_.size() - 1)));
   if (!hit.valid) return closest(query);  // moved far: a global query is cheaper than a long walk
   return fromHit(query, hit.face, hit.bary, hit.point);

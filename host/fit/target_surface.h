@@ -44,8 +44,13 @@ class TargetSurface {
   TargetSurface(std::vector<glm::vec3> positions, std::vector<glm::uvec3> triangles,
                 std::unique_ptr<AnalyticSurface> exact = nullptr, std::size_t controlPointCount = 0,
                 std::uint64_t seed = 1);
-  /// A point cloud with outward normals (the points are the control points).
-  TargetSurface(std::vector<glm::vec3> points, std::vector<glm::vec3> normals);
+  /// An open triangle mesh (a prepared target's data: holes, borders, several pieces): closest
+  /// points, normals and control points as for a closed one; project() searches globally.
+  struct Open {};
+  TargetSurface(Open, std::vector<glm::vec3> positions, std::vector<glm::uvec3> triangles);
+  /// A point cloud with outward normals (the points are the control points). `spacing` is the
+  /// points' average spacing, when known; 0 estimates it from the bounding box.
+  TargetSurface(std::vector<glm::vec3> points, std::vector<glm::vec3> normals, double spacing = 0.0);
 
   bool isPointCloud() const { return triangles_.empty(); }
   bool isExact() const { return exact_ != nullptr; }

@@ -1,0 +1,70 @@
+#include "fit/data_snap.h"
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "geometry/triangle_geometry.h"
+
+namespace sdm {
+namespace {
+
+// A vertex moves onto the data only where the data's normal is within 60 degrees of the proxy's:
+// a wrap passes near data that faces elsewhere (the far wall of a crack, a piece inside).
+constexpr float kSnapMinNormalCosine = 0.5f;
+// Rounds of moving back the vertices of turned faces: each round settles the faces around the
+// last round's, and a face's vertices all back where they were cannot stay turned.
+constexpr std::size_t kSnapMaxRounds = 16;
+
+// True when the face has turned against or collapsed from its orientation before the snap.
+bool spoiled(const glm::vec3& before, std::span<const glm::vec3> p, const glm::uvec3& t) {
+  const glm::dvec3 a(p[t.x]), b(p[t.y]), c(p[t.z]);
+  if (isDegenerateTriangle(a, b, c)) return true;
+  return glm::dot(glm::dvec3(triangleAreaVector(p[t.x], p[t.y], p[t.z])), glm::dvec3(before)) <= 0.0;
+}
+
+}  // namespace
+
+SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::uvec3> triangles, const TargetSurface& proxy,
+                        const TargetSurface& data, float reach, std::span<const std::uint8_t> fixed) {
+  const auto started = std::chrono::steady_clock::now();
+  SnapResult result;
+  const std::vector<glm::vec3> before = positions;
+  std::vector<glm::vec3> normalBefore(triangles.size());
+  std::vector<std::uint8_t> goodBefore(triangles.size());
+  tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
+    const glm::uvec3 t = triangles[f];
+    normalBefore[f] = triangleAreaVector(before[t.x], before[t.y], before[t.z]);
+    goodBefore[f] = !isDegenerateTriangle(glm::dvec3(before[t.x]), glm::dvec3(before[t.y]), glm::dvec3(before[t.z]));
+  });
+  std::vector<std::uint8_t> moved(positions.size(), 0);
+  tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t v) {
+    if (!fixed.empty() && fixed[v]) return;
+    const TargetPoint onData = data.closest(before[v]);
+    if (!(onData.distance <= reach)) return;
+    const TargetPoint onProxy = proxy.closest(before[v]);
+    if (glm::dot(onData.normal, onProxy.normal) < kSnapMinNormalCosine) return;
+    positions[v] = onData.point;
+    moved[v] = 1;
+  });
+  for (; result.rounds < kSnapMaxRounds; ++result.rounds) {
+    std::vector<std::uint8_t> revert(positions.size(), 0);
+    bool any = false;
+    for (std::size_t f = 0; f < triangles.size(); ++f) {
+      const glm::uvec3 t = triangles[f];
+      if (!goodBefore[f] || !(moved[t.x] || moved[t.y] || moved[t.z])) continue;
+      if (!spoiled(normalBefore[f], positions, t)) continue;
+      for (int k = 0; k < 3; ++k) revert[t[k]] = moved[t[k]];
+      any = true;
+    }
+    if (!any) break;
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      if (revert[v]) positions[v] = before[v], moved[v] = 0, ++result.reverted;
+  }
+  for (std::uint8_t m : moved) result.moved += m;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace sdm
