@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "core/errors.h"
+#include "eval/data_support.h"
+#include "fit/data_snap.h"
 #include "fit/feature_file.h"
 #include "geometry/triangle_geometry.h"
 #include "io/mesh_io.h"
@@ -61,6 +64,29 @@ nlohmann::json specJson(const PrimitiveSpec& s) {
 
 }  // namespace
 
+LoadedTarget loadTarget(const std::string& path, std::size_t controlPoints, std::uint64_t seed) {
+  LoadedTarget target;
+  target.file = readMesh(path);
+  target.preparation = prepareTarget(target.file, path);
+  const PreparedTarget& p = target.preparation;
+  target.proxy = std::make_unique<TargetSurface>(p.proxy.positions, p.proxy.triangles, nullptr, controlPoints, seed);
+  if (p.source != ProxySource::Input || p.simplified) {
+    if (p.isPointCloud()) target.data = std::make_unique<TargetSurface>(p.dataPoints, p.dataNormals, p.dataSpacing);
+    else target.data = std::make_unique<TargetSurface>(TargetSurface::Open{}, p.dataPoints, p.dataTriangles);
+  }
+  return target;
+}
+
+std::optional<DataReference> LoadedTarget::dataReference() const {
+  if (!data) return std::nullopt;
+  return DataReference{*data, *proxy, preparation.proxyOnData, float(preparation.supportReach)};
+}
+
+std::optional<DataReference> PreparedFit::dataReference() const {
+  if (!data) return std::nullopt;
+  return DataReference{*data, *target, proxyOnData, supportReach};
+}
+
 std::vector<glm::vec3> recomputeNormals(const Welding& welding, std::span<const glm::vec3> welded,
                                         std::span<const glm::uvec3> weldedTriangles) {
   std::vector<glm::vec3> sum(welded.size(), glm::vec3(0.0f));
@@ -95,30 +121,13 @@ PreparedFit prepareFit(const FitRequest& request) {
   out.inputs["template"]["faces"] = out.templateMesh.faceCount();
   out.welded = weld(out.templateMesh);
 
-  // The target: a primitive, a point cloud with normals, or a fit-able mesh file.
+  // The target: a primitive, or a file of any kind, prepared (target_preparation.h).
   out.targetIsPrimitive = isPrimitiveInput(request.targetInput);
-  Mesh targetFile;
-  std::vector<std::uint32_t> targetToWelded;
+  const FitOptions& options = request.options;
   PrimitiveSpec targetSpec;
-  bool pointCloud = false;
-  if (out.targetIsPrimitive) {
-    targetSpec = parsePrimitiveSpec(request.targetInput);
-  } else {
-    targetFile = readMesh(request.targetInput);
-    pointCloud = targetFile.triangles.empty();
-    if (pointCloud) {
-      if (targetFile.normals.size() != targetFile.vertexCount())
-        throw InputError(request.targetInput + ": a point-cloud target needs a normal per point (nx ny nz)");
-      if (targetFile.vertexCount() < 4) throw InputError(request.targetInput + ": a point-cloud target needs at least 4 points");
-      for (std::size_t i = 0; i < targetFile.vertexCount(); ++i) {
-        const glm::vec3 p = targetFile.positions[i], n = targetFile.normals[i];
-        if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(n.x + n.y + n.z) || !(glm::length(n) > 0.0f))
-          throw InputError(request.targetInput + ": point " + std::to_string(i) + " has a non-finite position or no normal");
-      }
-    } else {
-      requireFittable(targetFile, request.targetInput);
-    }
-  }
+  std::optional<LoadedTarget> loaded;
+  if (out.targetIsPrimitive) targetSpec = parsePrimitiveSpec(request.targetInput);
+  else loaded = loadTarget(request.targetInput, options.targetPoints, options.seed);
 
   // Features: check indices against the template now, before any work.
   std::vector<FeaturePair> features;
@@ -132,8 +141,8 @@ PreparedFit prepareFit(const FitRequest& request) {
   }
 
   // Build the target surface and place the two.
-  const FitOptions& options = request.options;
   std::vector<glm::vec3> start = out.welded.positions;
+  std::vector<glm::vec3> targetVertices;  // per vertex of the target file or tessellation, for features
   if (out.targetIsPrimitive) {
     PlacedPrimitive placed{targetSpec, {}};
     placed.placement.translation = targetSpec.center;
@@ -146,25 +155,26 @@ PreparedFit prepareFit(const FitRequest& request) {
     const WeldedMesh weldedTarget = weld(out.targetMesh);
     out.target = std::make_unique<TargetSurface>(weldedTarget.positions, weldedTarget.triangles,
                                                  placedPrimitiveSurface(placed), options.targetPoints, options.seed);
-    targetToWelded = weldedTarget.welding.toWelded;
+    targetVertices = out.targetMesh.positions;
     out.inputs["target"] = {{"primitive", specJson(placed.spec)}, {"placement", similarityJson(placed.placement)},
                             {"placed_automatically", place}};
-  } else if (pointCloud) {
-    out.targetMesh = targetFile;
-    out.target = std::make_unique<TargetSurface>(targetFile.positions, targetFile.normals);
-    targetToWelded.resize(targetFile.vertexCount());
-    for (std::uint32_t i = 0; i < targetToWelded.size(); ++i) targetToWelded[i] = i;
-    out.inputs["target"] = {{"file", request.targetInput}, {"point_cloud", true}};
+    out.inputs["target"]["vertices"] = out.targetMesh.vertexCount();
+    out.inputs["target"]["faces"] = out.targetMesh.faceCount();
   } else {
-    out.targetMesh = targetFile;
-    const WeldedMesh weldedTarget = weld(targetFile);
-    out.target = std::make_unique<TargetSurface>(weldedTarget.positions, weldedTarget.triangles, nullptr,
-                                                 options.targetPoints, options.seed);
-    targetToWelded = weldedTarget.welding.toWelded;
-    out.inputs["target"] = {{"file", request.targetInput}};
+    const PreparedTarget& preparation = loaded->preparation;
+    out.target = std::move(loaded->proxy);
+    out.data = std::move(loaded->data);
+    out.snapReach = float(preparation.snapReach);
+    out.proxyOnData = preparation.proxyOnData;
+    out.supportReach = float(preparation.supportReach);
+    out.targetMesh.positions = preparation.proxy.positions;
+    out.targetMesh.triangles = preparation.proxy.triangles;
+    targetVertices = loaded->file.positions;
+    out.inputs["target"] = {{"file", request.targetInput}, {"point_cloud", preparation.isPointCloud()},
+                            {"preparation", preparation.toJson()}};
+    out.inputs["target"]["vertices"] = loaded->file.vertexCount();
+    out.inputs["target"]["faces"] = loaded->file.faceCount();
   }
-  out.inputs["target"]["vertices"] = out.targetMesh.vertexCount();
-  out.inputs["target"]["faces"] = out.targetMesh.faceCount();
   out.inputs["target"]["control_points"] = out.target->controlPoints().size();
   out.inputs["target"]["diagonal"] = out.target->diagonal();
 
@@ -183,15 +193,28 @@ PreparedFit prepareFit(const FitRequest& request) {
   for (const FeaturePair& f : features) {
     glm::vec3 point = f.point;
     if (f.targetVertex) {
-      if (*f.targetVertex >= targetToWelded.size())
+      if (*f.targetVertex >= targetVertices.size())
         throw InputError(request.featuresFile + ": target vertex " + std::to_string(*f.targetVertex) +
-                         " is out of range (the target has " + std::to_string(targetToWelded.size()) + " vertices)");
-      point = out.target->positions()[targetToWelded[*f.targetVertex]];
+                         " is out of range (the target has " + std::to_string(targetVertices.size()) + " vertices)");
+      point = targetVertices[*f.targetVertex];
+      if (!std::isfinite(point.x + point.y + point.z))
+        throw InputError(request.featuresFile + ": target vertex " + std::to_string(*f.targetVertex) +
+                         " has a non-finite position");
     }
     const TargetPoint onTarget = out.target->closest(point);
     out.problem.features.push_back({out.welded.welding.toWelded[f.vertex], onTarget.point, onTarget.normal});
   }
   return out;
+}
+
+nlohmann::json moveOntoData(const PreparedFit& prepared, std::vector<glm::vec3>& positions) {
+  if (!prepared.data || !(prepared.snapReach > 0.0f)) return nullptr;
+  std::vector<std::uint8_t> fixed(positions.size(), 0);
+  for (const ResolvedFeature& f : prepared.problem.features) fixed[f.vertex] = 1;
+  const SnapResult snap = snapOntoData(positions, prepared.problem.triangles, *prepared.target, *prepared.data,
+                                       prepared.snapReach, fixed);
+  return {{"reach", prepared.snapReach}, {"moved", snap.moved}, {"moved_back", snap.reverted}, {"rounds", snap.rounds},
+          {"seconds", snap.seconds}};
 }
 
 Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPositions) {
@@ -204,8 +227,17 @@ Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPo
   });
   ScalarAttribute error{"_ERROR", std::vector<float>(mesh.vertexCount())};
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i) error.values[i] = weldedError[prepared.welded.welding.toWelded[i]];
-  std::erase_if(mesh.scalars, [](const ScalarAttribute& s) { return s.name == "_ERROR"; });
+  std::erase_if(mesh.scalars, [](const ScalarAttribute& s) { return s.name == "_ERROR" || s.name == "_SUPPORT"; });
   mesh.scalars.push_back(std::move(error));
+  if (prepared.data) {
+    const DataSupport support(*prepared.dataReference());
+    std::vector<float> weldedSupport(weldedPositions.size());
+    tbb::parallel_for(std::size_t(0), weldedPositions.size(),
+                      [&](std::size_t v) { weldedSupport[v] = support.distance(weldedPositions[v]); });
+    ScalarAttribute distance{"_SUPPORT", std::vector<float>(mesh.vertexCount())};
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) distance.values[i] = weldedSupport[prepared.welded.welding.toWelded[i]];
+    mesh.scalars.push_back(std::move(distance));
+  }
   return mesh;
 }
 

@@ -5,14 +5,17 @@
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fit/fit_options.h"
 #include "fit/fitter.h"
 #include "fit/placement.h"
+#include "eval/data_support.h"
 #include "fit/target_surface.h"
 #include "mesh/mesh.h"
 #include "mesh/weld.h"
+#include "target/target_preparation.h"
 
 namespace sdm {
 
@@ -27,21 +30,48 @@ struct FitRequest {
   std::string featuresFile;        // optional JSON (feature_file.h)
 };
 
+/// A target file, prepared (target_preparation.h): the proxy the fit runs on, and the data, when it
+/// is not the proxy itself. `sdm fit` and `sdm eval` read targets through this.
+struct LoadedTarget {
+  Mesh file;                               // as read
+  PreparedTarget preparation;
+  std::unique_ptr<TargetSurface> proxy;
+  std::unique_ptr<TargetSurface> data;     // null when the target is its own proxy
+
+  std::optional<DataReference> dataReference() const;
+};
+
+/// Reads and prepares a target file. `controlPoints` and `seed` resample the proxy (0: its
+/// vertices). Throws InputError when the file has nothing to fit.
+LoadedTarget loadTarget(const std::string& path, std::size_t controlPoints = 0, std::uint64_t seed = 1);
+
 struct PreparedFit {
   Mesh templateMesh;  // as read or generated: the content the output keeps
   WeldedMesh welded;  // its welded form, which the fit works on
-  std::unique_ptr<TargetSurface> target;
-  Mesh targetMesh;    // the target as placed (empty triangles for a point cloud)
+  std::unique_ptr<TargetSurface> target;  // the surface the fit runs on: the target, or a prepared target's proxy
+  std::unique_ptr<TargetSurface> data;    // a prepared target's data, when it is not `target`; else null
+  float snapReach = 0.0f;  // > 0: the fit is moved onto the data within this reach (the proxy does not hold it)
+  std::vector<std::uint8_t> proxyOnData;  // PreparedTarget::proxyOnData
+  float supportReach = 0.0f;              // PreparedTarget::supportReach
+  Mesh targetMesh;    // the target as placed, or a prepared target's proxy
   FitProblem problem;
   bool templateIsPrimitive = false, targetIsPrimitive = false;
   nlohmann::json inputs;  // what was read and where it was placed, for the report
+
+  /// What the fit is measured against where there is data; empty when the target is its own data.
+  std::optional<DataReference> dataReference() const;
 };
 
 /// Reads, validates and places everything. Throws InputError (exit 2) before any work is done.
 PreparedFit prepareFit(const FitRequest& request);
 
+/// For a prepared target whose proxy does not hold the data: moves the fit onto the data
+/// (data_snap.h). Returns what it did, for the report, or null when there is nothing to do.
+nlohmann::json moveOntoData(const PreparedFit& prepared, std::vector<glm::vec3>& positions);
+
 /// The template's content with the fitted positions, recomputed normals and an "_ERROR" scalar
-/// (each vertex's distance to the target).
+/// (each vertex's distance to the surface fitted: the target, or a prepared target's proxy); for a
+/// prepared target also "_SUPPORT", each vertex's distance to the nearest real data.
 Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPositions);
 
 /// Area-weighted vertex normals of the welded mesh, per file vertex.

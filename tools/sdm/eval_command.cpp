@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -15,6 +16,7 @@
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
 #include "mesh/weld.h"
+#include "pipeline/fit_job.h"
 #include "primitives/primitives.h"
 
 namespace sdm::cli {
@@ -31,9 +33,11 @@ struct EvalOptions {
   double coverageFraction = 0.01;
 };
 
-struct LoadedTarget {
-  std::unique_ptr<TargetSurface> surface;
+struct MeasuredTarget {
+  std::unique_ptr<TargetSurface> surface;  // the target (a primitive)
+  std::optional<LoadedTarget> file;        // or a file, prepared
   std::string description;  // for the text table
+  const TargetSurface& measured() const { return file ? *file->proxy : *surface; }
 };
 
 // The mesh being measured: any readable mesh with faces and finite coordinates. Its topology is
@@ -46,10 +50,10 @@ WeldedMesh readMeasuredMesh(const std::string& path) {
   return weld(mesh);
 }
 
-// A primitive spec (unless a file of that name exists), a point cloud with normals, or a
-// fit-able mesh file: the targets `sdm fit` accepts.
-LoadedTarget loadTarget(const std::string& input) {
-  LoadedTarget target;
+// A primitive spec (unless a file of that name exists), or a file of any kind, prepared as
+// `sdm fit` prepares it (target_preparation.h).
+MeasuredTarget measuredTarget(const std::string& input) {
+  MeasuredTarget target;
   if (looksLikePrimitiveSpec(input) && !std::filesystem::exists(input)) {
     const PrimitiveSpec spec = parsePrimitiveSpec(input);
     const WeldedMesh mesh = weld(makePrimitive(spec));
@@ -58,22 +62,12 @@ LoadedTarget loadTarget(const std::string& input) {
     target.surface = std::make_unique<TargetSurface>(mesh.positions, mesh.triangles, std::move(exact));
     return target;
   }
-  const Mesh mesh = readMesh(input);
-  if (mesh.triangles.empty() && mesh.vertexCount() > 0 && mesh.normals.size() == mesh.vertexCount()) {
-    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
-      const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
-      if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(n.x + n.y + n.z) || !(n.x != 0 || n.y != 0 || n.z != 0))
-        throw InputError(input + ": point " + std::to_string(i) + " has a non-finite position or no normal");
-    }
-    target.description = input + " (point cloud, " + std::to_string(mesh.vertexCount()) + " points)";
-    target.surface = std::make_unique<TargetSurface>(mesh.positions, mesh.normals);
-    return target;
-  }
-  const MeshReport report = inspectMesh(mesh);
-  if (!report.fittable()) throw InputError(firstProblemLine(report, input));
-  const WeldedMesh welded = weld(mesh);
+  target.file = loadTarget(input);
+  const PreparedTarget& p = target.file->preparation;
   target.description = input;
-  target.surface = std::make_unique<TargetSurface>(welded.positions, welded.triangles);
+  if (target.file->data)
+    target.description += std::string(" (") + (p.isPointCloud() ? "point cloud, " : "") + "measured against its data; proxy " +
+                          proxySourceName(p.source) + (p.simplified ? ", simplified" : "") + ")";
   return target;
 }
 
@@ -101,7 +95,7 @@ std::string number(double value) {
 
 std::string percentOf(double value, double whole) { return whole > 0.0 ? number(100.0 * value / whole) + "%" : "-"; }
 
-void printText(const QualityReport& r, const EvalOptions& options, const WeldedMesh& mesh, const LoadedTarget& target) {
+void printText(const QualityReport& r, const EvalOptions& options, const WeldedMesh& mesh, const MeasuredTarget& target) {
   auto row = [](const char* key, const std::string& value) { std::printf("%-20s %s\n", key, value.c_str()); };
   row("mesh", options.mesh + " (" + std::to_string(mesh.positions.size()) + " vertices, " + std::to_string(r.faces) + " faces)");
   row("target", target.description + ", diagonal " + number(r.targetDiagonal));
@@ -117,6 +111,7 @@ void printText(const QualityReport& r, const EvalOptions& options, const WeldedM
   distances("target -> mesh", r.targetToOutput);
   row("coverage", number(100.0 * r.coverage) + "% of target samples within " + number(r.coverageDistance) + " (" +
                       number(100.0 * options.coverageFraction) + "% of the diagonal)");
+  if (r.measuredAgainstData) row("without data", std::to_string(r.verticesWithoutData) + " vertices over no data");
   row("error D (eq. 3)", number(r.errorD));
   if (r.distortion) {
     const Distortion& d = *r.distortion;
@@ -141,8 +136,8 @@ void addEvalCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("eval", "Measure how well a mesh fits a target (distances, coverage, flips, "
                                                  "self-intersections, distortion); see docs/metrics.md");
   command->add_option("MESH", o->mesh, "The mesh to measure (e.g. a fit's output)")->required();
-  command->add_option("-t,--target", o->target, "Target: a closed mesh file, a point cloud with normals, or a primitive "
-                                                "spec (sphere:L5)")->required();
+  command->add_option("-t,--target", o->target, "Target: a mesh file (open, holed or dirty ones too), a point cloud, "
+                                                "or a primitive spec (sphere:L5)")->required();
   command->add_option("-s,--source", o->source, "The same mesh before the fit, for the distortion figures");
   command->add_flag("--json", o->json, "Print the report as JSON");
   command->add_flag("--list-defects", o->listDefects,
@@ -155,12 +150,14 @@ void addEvalCommand(CLI::App& app) {
   command->callback([o] {
     const WeldedMesh mesh = readMeasuredMesh(o->mesh);
     const std::vector<glm::vec3> source = o->source.empty() ? std::vector<glm::vec3>{} : readSource(o->source, mesh, o->mesh);
-    const LoadedTarget target = loadTarget(o->target);
+    const MeasuredTarget target = measuredTarget(o->target);
     QualityOptions options;
     options.samples = o->samples;
     options.seed = o->seed;
     options.coverageFraction = o->coverageFraction;
-    const QualityReport report = evaluateQuality(mesh.positions, mesh.triangles, *target.surface, options, source);
+    const std::optional<DataReference> data = target.file ? target.file->dataReference() : std::nullopt;
+    const QualityReport report = evaluateQuality(mesh.positions, mesh.triangles, target.measured(), options, source,
+                                                 data ? &*data : nullptr);
     if (o->json) {
       nlohmann::json j = report.toJson();
       if (o->listDefects) j["flipped_face_list"] = report.flippedFaceList, j["self_intersecting_pair_list"] = report.selfIntersectingPairList;

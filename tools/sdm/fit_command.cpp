@@ -79,7 +79,7 @@ void addFitCommand(CLI::App& app) {
                       "Attempts of the finish again, from a slightly tilted start, while faces are left flipped or crossing "
                       "(the best is kept; 0: none; default 2)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--write-target", o->writeTarget, "Also write the target as placed (primitives: the tessellation used)");
+  command->add_option("--write-target", o->writeTarget, "Also write the surface the fit ran on: a primitive target as tessellated and placed, or a file target's closed proxy");
   command->add_option("--preview", o->preview, "Write a PNG: the template as placed | the fit | the fit coloured by error");
   command->add_option("--progress", o->progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
   command->add_flag("--verbose", f.verbose, "More log lines");
@@ -114,22 +114,28 @@ void addFitCommand(CLI::App& app) {
     // Said only once the inputs passed their checks: a refusal stays one line.
     std::fprintf(stderr, "sdm fit: backend %s\n", backendDescription.c_str());
     FitOutcome outcome = runFit(prepared.problem, request.options, *backend, *progress);
+    const nlohmann::json onData = moveOntoData(prepared, outcome.positions);
+    if (!onData.is_null()) outcome.report["onto_data"] = onData;
     const Mesh result = fittedMesh(prepared, outcome.positions);
     writeMesh(result, o->output);
     const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const auto evalStarted = std::chrono::steady_clock::now();
     QualityOptions qualityOptions;
     qualityOptions.seed = request.options.seed;
+    const std::optional<DataReference> data = prepared.dataReference();
     const QualityReport quality = evaluateQuality(outcome.positions, prepared.problem.triangles, *prepared.target,
-                                                  qualityOptions, prepared.problem.rest);
+                                                  qualityOptions, prepared.problem.rest, data ? &*data : nullptr);
     const double evalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - evalStarted).count();
     const double diagonal = std::max(quality.targetDiagonal, 1e-30);
     std::fprintf(stderr,
                  "sdm fit: wrote %s (%zu vertices) in %.2f s: %zu flipped faces, %zu self-intersecting pairs, coverage %.2f %%, "
-                 "distance p95 %.3f %% max %.3f %% of the diagonal\n",
+                 "distance p95 %.3f %% max %.3f %% of the diagonal%s\n",
                  o->output.c_str(), result.vertexCount(), fitSeconds, quality.flippedFaces, quality.selfIntersectingPairs,
                  100.0 * quality.coverage, 100.0 * quality.outputToTarget.p95 / diagonal,
-                 100.0 * quality.outputToTarget.max / diagonal);
+                 100.0 * quality.outputToTarget.max / diagonal,
+                 quality.measuredAgainstData
+                     ? (" (against the data; " + std::to_string(quality.verticesWithoutData) + " vertices over no data)").c_str()
+                     : "");
     const double seconds = fitSeconds;
     if (!o->report.empty()) {
       nlohmann::json report = outcome.report;
@@ -150,10 +156,7 @@ void addFitCommand(CLI::App& app) {
       file.commit();
     }
     if (!o->preview.empty()) writeFitPreview(prepared, outcome.positions, o->preview);
-    if (!o->writeTarget.empty()) {
-      if (prepared.targetMesh.triangles.empty()) throw InputError(o->writeTarget + ": a point-cloud target has no faces to write");
-      writeMesh(prepared.targetMesh, o->writeTarget);
-    }
+    if (!o->writeTarget.empty()) writeMesh(prepared.targetMesh, o->writeTarget);
   });
 }
 
