@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
+#include "target/target_role.h"
 
 namespace sdm::cli {
 namespace {
@@ -16,7 +17,12 @@ namespace {
 struct InfoOptions {
   std::string file;
   bool json = false;
+  std::string role = "any";  // which role decides the exit code: any, template or target
 };
+
+std::string templateVerdict(const MeshReport& r) {
+  return r.fittable() ? "yes" : "no: " + r.problems.front().what + " (" + r.problems.front().where + ")";
+}
 
 std::string formatName(MeshFormat format) {
   switch (format) {
@@ -37,7 +43,7 @@ std::string vec(const glm::vec3& v) {
   return out.str();
 }
 
-void printText(const MeshReport& r, const InfoOptions& options, MeshFormat format) {
+void printText(const MeshReport& r, const TargetRole& target, const InfoOptions& options, MeshFormat format) {
   auto row = [](const char* key, const std::string& value) { std::printf("%-16s %s\n", key, value.c_str()); };
   row("file", options.file + " (" + formatName(format) + ")");
   row("vertices", std::to_string(r.vertices) + " (" + std::to_string(r.distinctPositions) + " distinct positions, " +
@@ -61,10 +67,11 @@ void printText(const MeshReport& r, const InfoOptions& options, MeshFormat forma
   row("degenerate", std::to_string(r.degenerateFaces) + " faces");
   row("non-finite", std::to_string(r.nonFiniteCoordinates) + " vertices");
   row("unreferenced", std::to_string(r.unreferencedVertices) + " vertices");
-  row("fit-able", r.fittable() ? "yes" : "no: " + r.problems.front().what + " (" + r.problems.front().where + ")");
+  row("as template", templateVerdict(r));
+  row("as target", target.summary());
 }
 
-void printJson(const MeshReport& r, const InfoOptions& options, MeshFormat format) {
+void printJson(const MeshReport& r, const TargetRole& target, const InfoOptions& options, MeshFormat format) {
   nlohmann::json j;
   j["file"] = options.file;
   j["format"] = formatName(format);
@@ -87,9 +94,13 @@ void printJson(const MeshReport& r, const InfoOptions& options, MeshFormat forma
   j["degenerate_faces"] = r.degenerateFaces;
   j["non_finite_vertices"] = r.nonFiniteCoordinates;
   j["unreferenced_vertices"] = r.unreferencedVertices;
-  j["fittable"] = r.fittable();
+  j["fittable"] = r.fittable();  // as a template
   j["problems"] = nlohmann::json::array();
   for (const MeshProblem& p : r.problems) j["problems"].push_back({{"what", p.what}, {"where", p.where}});
+  j["as_template"] = {{"usable", r.fittable()}, {"summary", templateVerdict(r)}};
+  j["as_target"] = {{"usable", target.usable},  {"summary", target.summary()}, {"work", target.work},
+                    {"holes", target.holes},    {"point_cloud", target.pointCloud}};
+  if (!target.usable) j["as_target"]["problem"] = target.problem;
   std::cout << j.dump(2) << "\n";
 }
 
@@ -97,16 +108,25 @@ void printJson(const MeshReport& r, const InfoOptions& options, MeshFormat forma
 
 void addInfoCommand(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* command = app.add_subcommand("info", "Validate a mesh and say whether it can be fitted (exit 0 yes, 2 no)");
-  command->add_option("FILE", options->file, "Mesh file (.gltf .glb .obj .ply .off .stl)")->required();
+  CLI::App* command = app.add_subcommand(
+      "info", "Validate a mesh or point cloud and say what it can be: a template (a closed genus-0 manifold) and a target "
+              "(anything with points to fit). Exit 0 when it can be one (the one --role names), else 2");
+  command->add_option("FILE", options->file, "Mesh or point-cloud file (.gltf .glb .obj .ply .off .stl)")->required();
   command->add_flag("--json", options->json, "Print the report as JSON");
+  command->add_option("--role", options->role, "Which role decides the exit code: any (default), template or target")
+      ->check(CLI::IsMember({"any", "template", "target"}));
   command->callback([options] {
     const MeshFormat format = formatFromPath(options->file);
     const Mesh mesh = readMesh(options->file);
     const MeshReport report = inspectMesh(mesh);
-    if (options->json) printJson(report, *options, format);
-    else printText(report, *options, format);
-    if (!report.fittable()) throw InputError(firstProblemLine(report, options->file));
+    const TargetRole target = assessTarget(mesh, report);
+    if (options->json) printJson(report, target, *options, format);
+    else printText(report, target, *options, format);
+    const std::string templateLine = firstProblemLine(report, options->file);
+    const std::string targetLine = target.usable ? "" : options->file + ": " + target.problem + " (nothing to fit)";
+    if (options->role == "template" && !report.fittable()) throw InputError(templateLine);
+    if (options->role == "target" && !target.usable) throw InputError(targetLine);
+    if (options->role == "any" && !report.fittable() && !target.usable) throw InputError(targetLine);
   });
 }
 
