@@ -19,16 +19,28 @@ namespace sdm {
 
 class PointGrid {
  public:
+  /// Cells along one axis at most, before the +1 of the last partial cell: the largest float that
+  /// counts whole cells exactly (grid_layout.comp clamps at the same value).
+  static constexpr float kMaxCellsPerAxis = 16777216.0f;
+  /// Times the cell size is enlarged by 1.25 to fit maxCells at most: from the smallest cell size
+  /// (1e-12 of the extent) about 130 steps reach one cell, so this bound is never the one that
+  /// stops a finite grid; it keeps the loop finite whatever the input (grid_layout.comp has it too).
+  static constexpr int kMaxGrowthSteps = 512;
+
   /// Grids `points` with cubic cells of side `cellSize`, enlarged if the grid would exceed maxCells.
+  /// A cell size of +infinity means one cell. Throws std::invalid_argument when a point is not
+  /// finite, when the points' bounding box overflows float, or when cellSize is NaN: a grid over
+  /// them has no meaning, and the caller has a bug or an input that was not checked.
   void build(std::span<const glm::vec3> points, float cellSize, std::size_t maxCells = std::size_t(1) << 22);
 
   /// Nearest point (squared distance, ties to the smaller index) among those with accept(index),
-  /// within maxDistance. Returns -1 when there is none.
+  /// within maxDistance. Returns -1 when there is none, and for a query that is not finite.
   template <typename Accept>
   std::int32_t nearest(const glm::vec3& query, Accept&& accept,
                        float maxDistance = std::numeric_limits<float>::infinity()) const;
 
-  /// Calls visit(index, squaredDistance) for every point within `radius` of query.
+  /// Calls visit(index, squaredDistance) for every point within `radius` of query (none when the
+  /// query or the radius is NaN).
   template <typename Visit>
   void forEachWithin(const glm::vec3& query, float radius, Visit&& visit) const;
 
@@ -61,9 +73,13 @@ class PointGrid {
 
 // ---- implementation of the templates ----
 
+// The cell holding p, clamped to one cell outside the grid on each side: far queries visit the
+// same cells as their clamped ones (in the same order of shells), and the float-to-int conversion
+// stays defined for any p. NaN counts as below the grid.
 inline glm::ivec3 PointGrid::cellOf(const glm::vec3& p) const {
   const glm::vec3 c = (p - origin_) / cellSize_;
-  return {int(std::floor(c.x)), int(std::floor(c.y)), int(std::floor(c.z))};
+  auto axis = [](float t, int dim) { return !(t >= 0.0f) ? -1 : t >= float(dim) ? dim : int(t); };
+  return {axis(c.x, dims_.x), axis(c.y, dims_.y), axis(c.z, dims_.z)};
 }
 
 template <typename Visit>
@@ -86,7 +102,7 @@ void PointGrid::visitShell(const glm::ivec3& centre, int r, Visit&& visitCell) c
 
 template <typename Accept>
 std::int32_t PointGrid::nearest(const glm::vec3& query, Accept&& accept, float maxDistance) const {
-  if (points_.empty()) return -1;
+  if (points_.empty() || !(std::isfinite(query.x) && std::isfinite(query.y) && std::isfinite(query.z))) return -1;
   const glm::ivec3 centre = cellOf(query);
   // Distance from the query to the walls of its own cell: every cell of shell r >= 1 is at least
   // (r - 1) * cellSize + wall away.
@@ -118,7 +134,7 @@ std::int32_t PointGrid::nearest(const glm::vec3& query, Accept&& accept, float m
 
 template <typename Visit>
 void PointGrid::forEachWithin(const glm::vec3& query, float radius, Visit&& visit) const {
-  if (points_.empty()) return;
+  if (points_.empty() || std::isnan(query.x + query.y + query.z + radius)) return;
   const glm::ivec3 lo = glm::max(cellOf(query - glm::vec3(radius)), glm::ivec3(0));
   const glm::ivec3 hi = glm::min(cellOf(query + glm::vec3(radius)), dims_ - 1);
   const float r2 = radius * radius;
