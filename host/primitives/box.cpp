@@ -10,15 +10,28 @@
 #include "primitives/primitive_shapes.h"
 
 namespace sdm {
+namespace {
 
-Mesh makeBox(const PrimitiveSpec& spec) {
-  // `resolution` cells along the longest edge; shorter edges get proportionally fewer (at least
-  // one) so that cells stay close to square.
+// `resolution` cells along the longest edge; shorter edges get proportionally fewer (at least
+// one) so that cells stay close to square.
+glm::ivec3 cellsOf(const PrimitiveSpec& spec) {
   const float longest = std::max({spec.size.x, spec.size.y, spec.size.z});
   glm::ivec3 cells;
   for (int a = 0; a < 3; ++a)
     cells[a] = std::max(
         1, static_cast<int>(std::lround(static_cast<double>(spec.resolution) * spec.size[a] / longest)));
+  return cells;
+}
+
+}  // namespace
+
+double boxVertexCount(const PrimitiveSpec& spec) {
+  const glm::dvec3 c(cellsOf(spec));
+  return 2.0 * (c.x * c.y + c.y * c.z + c.z * c.x) + 2.0;  // the lattice's points on the surface
+}
+
+Mesh makeBox(const PrimitiveSpec& spec) {
+  const glm::ivec3 cells = cellsOf(spec);
 
   const glm::dvec3 center(spec.center), size(spec.size);
   Mesh mesh;

@@ -10,16 +10,48 @@
 #include "primitives/ring_strips.h"
 
 namespace sdm {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct CapsuleLayout {
+  double bandLength;  // the straight part
+  double rows;        // bands of the straight part (0: one equator ring), a whole number
+  int latitudes;      // rings of a hemisphere, counting the equator, excluding the pole
+};
+
+CapsuleLayout layout(const PrimitiveSpec& spec) {
+  const double radius = spec.radius;
+  const double rowHeight = 2.0 * kPi * radius / spec.segments * std::sqrt(3.0) / 2.0;
+  CapsuleLayout l;
+  l.bandLength = std::max(0.0, static_cast<double>(spec.height) - 2.0 * radius);
+  // Kept in double: a long thin capsule's count of rows exceeds an int before the vertex cap refuses it.
+  l.rows = std::round(l.bandLength / rowHeight);
+  l.latitudes = std::max(1, static_cast<int>(std::lround(0.5 * kPi * radius / rowHeight)));
+  return l;
+}
+
+int latitudeRingCount(int segments, int k, int latitudes) {
+  return std::max(3, static_cast<int>(std::lround(segments * std::cos(0.5 * kPi * k / latitudes))));
+}
+
+}  // namespace
+
+double capsuleVertexCount(const PrimitiveSpec& spec) {
+  const CapsuleLayout l = layout(spec);
+  double count = (l.rows == 0.0 ? 1.0 : l.rows + 1.0) * spec.segments + 2.0;  // band rings and the poles
+  for (int k = 1; k < l.latitudes; ++k) count += 2.0 * latitudeRingCount(spec.segments, k, l.latitudes);
+  return count;
+}
 
 Mesh makeCapsule(const PrimitiveSpec& spec) {
-  constexpr double kPi = std::numbers::pi;
   const int segments = spec.segments;
   const double radius = spec.radius;
-  const double bandLength = std::max(0.0, static_cast<double>(spec.height) - 2.0 * radius);
-  const double rowHeight = 2.0 * kPi * radius / segments * std::sqrt(3.0) / 2.0;
+  const CapsuleLayout l = layout(spec);
+  const double bandLength = l.bandLength;
   // Zero rows: one equator at z = 0, which still lies on the (short) band.
-  const int rows = static_cast<int>(std::lround(bandLength / rowHeight));
-  const int latitudes = std::max(1, static_cast<int>(std::lround(0.5 * kPi * radius / rowHeight)));
+  const int rows = static_cast<int>(l.rows);
+  const int latitudes = l.latitudes;
   const glm::dvec3 center(spec.center);
   Mesh mesh;
 
@@ -56,7 +88,7 @@ Mesh makeCapsule(const PrimitiveSpec& spec) {
     VertexRing lower = end ? band.back() : band.front();
     for (int k = 1; k < latitudes; ++k) {
       const double lat = 0.5 * kPi * k / latitudes;
-      const int count = std::max(3, static_cast<int>(std::lround(segments * std::cos(lat))));
+      const int count = latitudeRingCount(segments, k, latitudes);
       VertexRing upper = addRing(count, (k % 2) * kPi / count, lat, zCentre, side);
       stitchRings(lower, upper, !end, mesh.triangles);
       lower = std::move(upper);

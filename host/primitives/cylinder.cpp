@@ -37,6 +37,13 @@ int capRingCount(const CylinderLayout& l, int ring) {
 
 }  // namespace
 
+double cylinderVertexCount(const PrimitiveSpec& spec) {
+  const CylinderLayout l = layout(spec);
+  double count = double(l.rows + 1) * l.segments + 2.0;  // side rings and the two centres
+  for (int ring = 1; ring < l.capRings; ++ring) count += 2.0 * capRingCount(l, ring);
+  return count;
+}
+
 Mesh makeCylinder(const PrimitiveSpec& spec) {
   const CylinderLayout l = layout(spec);
   const glm::dvec3 center(spec.center);

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string_view>
 
 #include "core/errors.h"
@@ -167,6 +169,39 @@ void setField(PrimitiveSpec& spec, Field field, std::string_view key, std::strin
   }
 }
 
+// The smallest length parameter the kind uses: what the centre's distance from the origin is
+// measured against.
+float smallestLength(const PrimitiveSpec& spec, const KindKeys& entry) {
+  float smallest = std::numeric_limits<float>::max();
+  for (const KeyName& key : entry.keys) {
+    if (key.field == Field::Radius || key.field == Field::Height)
+      smallest = std::min(smallest, key.field == Field::Radius ? spec.radius : spec.height);
+    const glm::vec3* v = key.field == Field::Radii ? &spec.radii : key.field == Field::Size ? &spec.size : nullptr;
+    if (v) smallest = std::min({smallest, v->x, v->y, v->z});
+  }
+  return smallest;
+}
+
+// What lowers a kind's vertex count, for the message when it is too large.
+std::string howToShrink(const PrimitiveSpec& spec) {
+  if (spec.kind == "box") return "lower the resolution";
+  if (spec.kind == "cylinder" || spec.kind == "capsule") return "lower the segments, or the height against the radius";
+  return "lower the level";
+}
+
+// 10485762 -> "10,485,762".
+std::string wholeNumber(double value) {
+  char digits[64];
+  std::snprintf(digits, sizeof digits, "%.0f", value);
+  const std::string_view all = digits;
+  std::string text;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (i > 0 && (all.size() - i) % 3 == 0) text += ',';
+    text += all[i];
+  }
+  return text;
+}
+
 bool isLevelShorthand(std::string_view token) {
   return token.size() >= 2 && token[0] == 'L' &&
          std::all_of(token.begin() + 1, token.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -249,21 +284,23 @@ void validatePrimitiveSpec(const PrimitiveSpec& spec, const std::string& label) 
     return std::any_of(entry->keys.begin(), entry->keys.end(),
                        [&](const KeyName& k) { return k.field == field; });
   };
-  auto positive = [](float v) { return std::isfinite(v) && v > 0.0f; };
+  auto length = [](float v) { return v >= kMinPrimitiveLength && v <= kMaxPrimitiveLength; };
+  auto lengths = [&](const glm::vec3& v) { return length(v.x) && length(v.y) && length(v.z); };
+  const std::string lengthRange = formatFloat(kMinPrimitiveLength) + " to " + formatFloat(kMaxPrimitiveLength);
   auto fail = [&](const std::string& what) { throw InputError(label + ": " + what); };
 
   if (!(std::isfinite(spec.center.x) && std::isfinite(spec.center.y) && std::isfinite(spec.center.z)))
     fail("center must be finite");
   if (uses(Field::Level) && (spec.level < 0 || spec.level > kMaxIcosphereLevel))
     fail("level must be 0 to " + std::to_string(kMaxIcosphereLevel) + ", got " + std::to_string(spec.level));
-  if (uses(Field::Radius) && !positive(spec.radius))
-    fail("radius must be positive, got " + formatFloat(spec.radius));
-  if (uses(Field::Height) && !positive(spec.height))
-    fail("height must be positive, got " + formatFloat(spec.height));
-  if (uses(Field::Radii) && !(positive(spec.radii.x) && positive(spec.radii.y) && positive(spec.radii.z)))
-    fail("radii must be positive, got " + formatVector(spec.radii));
-  if (uses(Field::Size) && !(positive(spec.size.x) && positive(spec.size.y) && positive(spec.size.z)))
-    fail("size must be positive, got " + formatVector(spec.size));
+  if (uses(Field::Radius) && !length(spec.radius))
+    fail("radius must be " + lengthRange + ", got " + formatFloat(spec.radius));
+  if (uses(Field::Height) && !length(spec.height))
+    fail("height must be " + lengthRange + ", got " + formatFloat(spec.height));
+  if (uses(Field::Radii) && !lengths(spec.radii))
+    fail("radii must each be " + lengthRange + ", got " + formatVector(spec.radii));
+  if (uses(Field::Size) && !lengths(spec.size))
+    fail("size must each be " + lengthRange + ", got " + formatVector(spec.size));
   if (uses(Field::Segments) && (spec.segments < kMinSegments || spec.segments > kMaxSegments))
     fail("segments must be " + std::to_string(kMinSegments) + " to " + std::to_string(kMaxSegments) +
          ", got " + std::to_string(spec.segments));
@@ -281,6 +318,22 @@ void validatePrimitiveSpec(const PrimitiveSpec& spec, const std::string& label) 
   // Extreme proportions make faces too thin for float precision; keep every shape's aspect sane.
   if (spec.kind == "cylinder" && (spec.height / spec.radius > 1e4f || spec.radius / spec.height > 1e4f))
     fail("height and radius differ by more than 10^4");
+  const float smallest = smallestLength(spec, *entry);
+  const float offset = std::max({std::abs(spec.center.x), std::abs(spec.center.y), std::abs(spec.center.z)});
+  if (!(offset <= kMaxCentreOffset * smallest))
+    fail("center " + formatVector(spec.center) + " is more than " + formatFloat(kMaxCentreOffset) +
+         " times the shape's smallest length (" + formatFloat(smallest) + ") from the origin: float coordinates would merge its vertices");
+  if (const std::optional<double> vertices = plannedVertexCount(spec); vertices && *vertices > kMaxPrimitiveVertices)
+    fail("would make " + wholeNumber(*vertices) + " vertices, more than the " + wholeNumber(kMaxPrimitiveVertices) +
+         " a primitive may have (" + howToShrink(spec) + ")");
+}
+
+std::optional<double> plannedVertexCount(const PrimitiveSpec& spec) {
+  if (spec.kind == "sphere" || spec.kind == "ellipsoid") return 10.0 * std::pow(4.0, spec.level) + 2.0;
+  if (spec.kind == "cylinder") return cylinderVertexCount(spec);
+  if (spec.kind == "capsule") return capsuleVertexCount(spec);
+  if (spec.kind == "box") return boxVertexCount(spec);
+  return std::nullopt;
 }
 
 std::string describePrimitiveSpec(const PrimitiveSpec& spec) {

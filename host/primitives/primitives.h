@@ -23,8 +23,10 @@
 //              towards +x, tail towards -x, four legs; 1.455 x 0.37 x 1.05 overall, each axis
 //              scaled by size. Built like the humanoid (about 8,500 vertices at resolution 48;
 //              with a non-uniform size the cells follow the most squeezed axis).
-// Limits: level 0 to 10, segments 3 to 100000, box resolution 1 to 2000, humanoid and quadruped
-// resolution 24 to 400.
+// Limits (primitive_shapes.h): level 0 to 10, segments 3 to 4096, box resolution 1 to 1300,
+// humanoid and quadruped resolution 24 to 400; radius, height, radii and size 1e-06 to 1e+06; the
+// centre at most 1000 times the shape's smallest length from the origin; at most 10,485,762
+// vertices (the level-10 sphere's), checked before anything is made.
 #include <glm/vec3.hpp>
 #include <memory>
 #include <string>
