@@ -53,16 +53,43 @@ extern "C" void removeTemporariesAndExit(int signal) {
 std::filesystem::path temporaryBeside(const std::filesystem::path& destination) {
   std::random_device device;
   const auto tag = std::to_string(device() % 1000000u);
-  auto name = "." + destination.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + tag;
+  std::string name = ".";  // appended piece by piece: GCC 12 warns (-Wrestrict) about "." + string
+  name += destination.filename().string();
+  name += ".tmp-" + std::to_string(::getpid()) + "-" + tag;
   return destination.parent_path() / name;
+}
+
+// Refuses a destination that exists and is not a regular file (following symbolic links: a link
+// to /dev/null is /dev/null).
+void refuseSpecialFile(const std::filesystem::path& destination, const std::string& where) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(destination, error);
+  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return;
+  const char* what = std::filesystem::is_directory(status)           ? "a folder"
+                     : std::filesystem::is_fifo(status)              ? "a FIFO"
+                     : std::filesystem::is_character_file(status)    ? "a device"
+                     : std::filesystem::is_block_file(status)        ? "a device"
+                     : std::filesystem::is_socket(status)            ? "a socket"
+                                                                     : "not a regular file";
+  throw InputError(destination.string() + ": is " + std::string(what) + ", and sdm writes only regular files" + where);
 }
 
 }  // namespace
 
+void checkOutputDestination(const std::filesystem::path& destination, const std::string& option) {
+  const std::string where = option.empty() ? "" : " (" + option + ")";
+  refuseSpecialFile(destination, where);
+  const std::filesystem::path folder = destination.parent_path().empty() ? "." : destination.parent_path();
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error))
+    throw InputError(destination.string() + ": the output folder '" + folder.string() + "' does not exist" + where);
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(destination.string() + ": cannot write in the output folder '" + folder.string() + "'" + where);
+}
+
 AtomicOutputFile::AtomicOutputFile(std::filesystem::path destination)
     : destination_(std::move(destination)), temporary_(temporaryBeside(destination_)) {
-  if (!destination_.parent_path().empty() && !std::filesystem::is_directory(destination_.parent_path()))
-    throw InputError(destination_.string() + ": output folder does not exist");
+  checkOutputDestination(destination_);
   slot_ = registerTemporary(temporary_);
 }
 
@@ -92,6 +119,7 @@ void AtomicOutputFile::commit() {
   }
   if (!std::filesystem::exists(temporary_))
     throw InputError(destination_.string() + ": nothing was written");
+  refuseSpecialFile(destination_, "");  // it may have become one while the output was being made
   std::error_code error;
   std::filesystem::rename(temporary_, destination_, error);
   if (error) throw InputError(destination_.string() + ": cannot move output into place: " + error.message());
@@ -102,14 +130,25 @@ void installInterruptCleanup() {
   struct sigaction action {};
   action.sa_handler = removeTemporariesAndExit;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  // While one of them is being handled the others wait: the temporaries are removed once.
+  for (const int signal : kCleanedUpSignals) sigaddset(&action.sa_mask, signal);
+  for (const int signal : kCleanedUpSignals) sigaction(signal, &action, nullptr);
+}
+
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code error;
+  if (std::filesystem::equivalent(a, b, error)) return true;  // both exist: hard links too
+  const std::filesystem::path canonicalA = std::filesystem::weakly_canonical(std::filesystem::absolute(a, error), error);
+  if (error) return a.lexically_normal() == b.lexically_normal();
+  const std::filesystem::path canonicalB = std::filesystem::weakly_canonical(std::filesystem::absolute(b, error), error);
+  if (error) return a.lexically_normal() == b.lexically_normal();
+  return canonicalA == canonicalB;
 }
 
 void refuseOverwritingInput(const std::filesystem::path& output, const std::filesystem::path& input) {
   std::error_code error;
-  const bool same = std::filesystem::exists(output, error) && std::filesystem::equivalent(output, input, error);
-  if (same) throw InputError(output.string() + ": output would overwrite the input; choose another -o");
+  if (std::filesystem::exists(input, error) && sameFile(output, input))
+    throw InputError(output.string() + ": output would overwrite the input; choose another -o");
 }
 
 }  // namespace sdm
