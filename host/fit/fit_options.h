@@ -73,6 +73,12 @@ struct FitOptions {
   bool verbose = false;
 };
 
+/// Selections one learning pass may make (eta0 x max(control points, vertices), and the finish's
+/// sphereEta x vertices): a pass makes about 120,000 a second on this project's 2-core Debian 12
+/// machine (`sdm fit sphere:L4 assets/cow.off --method som --eta0 20`), so the cap is hours.
+/// resolveParameters() refuses more, naming the option, before anything is allocated.
+inline constexpr double kMaxSelectionsPerPass = 1e9;
+
 /// The resolved numbers a fit runs with.
 struct FitParameters {
   double epsStart, epsEnd, sigmaStart, sigmaEnd, alpha;

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <future>
 
+#include "core/errors.h"
 #include "fit/competitive_learning.h"
 #include "fit/curvature.h"
 #include "fit/energy_minimization.h"
@@ -87,6 +89,19 @@ nlohmann::json passJson(const PassStatistics& s) {
           {"vertex_moves", s.vertexMoves}, {"anchored_at_end", s.anchored}, {"seconds", s.seconds}};
 }
 
+// ceil(perUnit * units) selections, refused (naming `option`) when not a finite count within
+// kMaxSelectionsPerPass: a negative or NaN eta0 would otherwise wrap to about 2^64.
+std::size_t boundedSelections(double perUnit, std::size_t units, const char* unitName, const char* option) {
+  const double selections = std::ceil(perUnit * double(units));
+  if (!(selections >= 0.0 && selections <= kMaxSelectionsPerPass)) {
+    char text[320];
+    std::snprintf(text, sizeof text, "%s %g: %.0f selections a pass (%g x %zu %s), more than the %.0f a pass may make", option,
+                  perUnit, selections, perUnit, units, unitName, kMaxSelectionsPerPass);
+    throw InputError(text);
+  }
+  return std::size_t(selections);
+}
+
 }  // namespace
 
 DensityMode resolvedDensity(DensityMode asked, FitMethod method, bool pointCloudTarget) {
@@ -114,7 +129,9 @@ FitParameters resolveParameters(const FitOptions& o, std::size_t templateVertice
   p.alpha = o.method == FitMethod::Som ? 0.0 : o.alpha;
   p.eta0 = o.eta0.value_or(o.method == FitMethod::Sdm ? 1.0 : 10.0);
   p.eta1 = o.eta1.value_or(o.method == FitMethod::Paper ? 5 : 0);
-  p.selectionsPerPass = std::size_t(std::ceil(p.eta0 * double(std::max(controlPoints, templateVertices))));
+  p.selectionsPerPass = boundedSelections(p.eta0, std::max(controlPoints, templateVertices),
+                                          controlPoints > templateVertices ? "control points" : "vertices", "--eta0");
+  if (o.finishSphereEta > 0.0) boundedSelections(o.finishSphereEta, templateVertices, "vertices", "--finish-sphere-eta");
   p.batch = o.batch;
   p.w = o.w;
   p.thetaE = o.thetaE;

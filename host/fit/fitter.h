@@ -34,7 +34,8 @@ struct FitOutcome {
   nlohmann::json report;             // "parameters", "phases", "learning", "finish", ...
 };
 
-/// The parameters actually used for this mesh size.
+/// The parameters actually used for this mesh size. Throws InputError, naming --eta0 or
+/// --finish-sphere-eta, when the selections a pass would exceed kMaxSelectionsPerPass.
 FitParameters resolveParameters(const FitOptions& options, std::size_t templateVertices, std::size_t controlPoints);
 
 FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBackend& backend, ProgressSink& progress);
