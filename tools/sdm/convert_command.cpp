@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "commands.h"
-#include "io/atomic_file.h"
 #include "io/mesh_io.h"
+#include "output_checks.h"
 
 namespace sdm::cli {
 
@@ -15,8 +15,8 @@ void addConvertCommand(CLI::App& app) {
   command->add_option("IN", *in, "Input mesh")->required();
   command->add_option("OUT", *out, "Output mesh; its extension picks the format")->required();
   command->callback([in, out] {
-    formatFromPath(*out);  // refuse an unknown output format before reading anything
-    refuseOverwritingInput(*out, *in);
+    requireWritableMeshFormat(*out);  // refuse an unknown or read-only output format before reading anything
+    checkOutputs({{"OUT", *out}}, {{"IN", *in}});
     const Mesh mesh = readMesh(*in);
     writeMesh(mesh, *out);
     std::cerr << "sdm convert: wrote " << *out << " (" << mesh.vertexCount() << " vertices, " << mesh.faceCount()

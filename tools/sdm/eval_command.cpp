@@ -15,6 +15,7 @@
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
 #include "mesh/weld.h"
+#include "option_ranges.h"
 #include "primitives/primitives.h"
 
 namespace sdm::cli {
@@ -148,10 +149,10 @@ void addEvalCommand(CLI::App& app) {
   command->add_flag("--list-defects", o->listDefects,
                     "Also list the flipped faces and the crossing face pairs (face indices in the file's order)");
   command->add_option("--samples", o->samples, "Random points on each surface, besides the vertices")
-      ->check(CLI::Range(std::size_t(0), std::size_t(100000000)));
-  command->add_option("--seed", o->seed, "Seed of the random samples");
-  command->add_option("--coverage", o->coverageFraction, "Covered means within this fraction of the target's diagonal")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(within(ranges::kSamples));
+  command->add_option("--seed", o->seed, "Seed of the random samples")->check(within(ranges::kSeed));
+  command->add_option("--coverage", o->coverageFraction, "Covered means within this fraction of the target's diagonal (default 0.01)")
+      ->check(within(ranges::kCoverage));
   command->callback([o] {
     const WeldedMesh mesh = readMeasuredMesh(o->mesh);
     const std::vector<glm::vec3> source = o->source.empty() ? std::vector<glm::vec3>{} : readSource(o->source, mesh, o->mesh);

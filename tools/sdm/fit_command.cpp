@@ -9,6 +9,8 @@
 
 #include "commands.h"
 #include "fit_preview.h"
+#include "option_ranges.h"
+#include "output_checks.h"
 #include "progress_sinks.h"
 #include "core/errors.h"
 #include "eval/quality.h"
@@ -34,10 +36,6 @@ FitMethod parseMethod(const std::string& text) {
   throw InputError("--method: unknown method '" + text + "' (sdm, paper or som)");
 }
 
-void refuseInputs(const std::string& output, const FitRequest& request) {
-  for (const std::string& input : {request.templateInput, request.targetInput, request.featuresFile})
-    if (!input.empty()) refuseOverwritingInput(output, input);
-}
 
 }  // namespace
 
@@ -49,48 +47,57 @@ void addFitCommand(CLI::App& app) {
   command->add_option("TARGET", o->request.targetInput, "Target mesh file, point cloud with normals (.ply) or primitive")->required();
   command->add_option("-o,--output", o->output, "Fitted mesh (the template's content with new positions)")->required();
   command->add_option("--report", o->report, "Write a JSON report: inputs, parameters, times, quality");
-  command->add_option("--seed", f.seed, "Random seed (same seed, same result on the same backend)");
+  command->add_option("--seed", f.seed, "Random seed (same seed, same result on the same backend)")->check(within(ranges::kSeed));
   command->add_option("--method", o->method, "sdm (default, fold-free), paper (as published) or som (plain Kohonen)");
-  command->add_option("--batch", f.batch, "Selections per batch (1 = the paper's sequential order; default automatic)");
-  command->add_option("--threads", f.threads, "Worker threads (default: all cores)");
+  command->add_option("--batch", f.batch, "Selections per batch (1 = the paper's sequential order; default 0: automatic)")
+      ->check(within(ranges::kBatch));
+  command->add_option("--threads", f.threads, "Worker threads (default 0: all cores)")->check(within(ranges::kThreads));
   command->add_option("--backend", o->backend, "auto (a Vulkan GPU when there is one, else the CPU), cpu or vulkan");
   command->add_option("--device", o->device, "Vulkan device by index or part of its name (see `sdm devices`)");
   command->add_option("--features", o->request.featuresFile, "Feature constraints (JSON: template vertex -> target vertex or point)");
   command->add_option("--density", o->density,
                       "Vertex density: auto (feature for --method sdm, else uniform), uniform, feature (more vertices where "
                       "the target is thinner than the faces; sdm only) or curvature (eq. 19)");
-  command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19)");
-  command->add_option("--target-points", f.targetPoints, "Resample the target with N control points (default: its vertices)");
+  command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19; default 0.2)")->check(within(ranges::kBeta));
+  command->add_option("--target-points", f.targetPoints, "Resample the target with N control points (default 0: its vertices)")
+      ->check(within(ranges::kTargetPoints));
   command->add_option("--placement", o->placement, "auto (template encloses target / primitive placed in template) or none");
-  command->add_option("--primitive-scale", o->request.primitiveFraction, "Size of an automatically placed primitive target relative to the template");
-  command->add_option("--eta0", f.eta0, "Selections per learning pass, in units of max(control points, vertices)");
-  command->add_option("--eta1", f.eta1, "Learning restarts after foldovers (paper method)");
-  command->add_option("--finish-sweeps", f.finishSweeps, "Relaxation sweeps of the fold-free finish (default automatic)");
-  command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades");
-  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy, and of the template's own sphere map (default 1)");
-  command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere");
+  command->add_option("--primitive-scale", o->request.primitiveFraction,
+                      "Size of an automatically placed primitive target relative to the template (default 0.6)")
+      ->check(within(ranges::kPrimitiveScale));
+  command->add_option("--eta0", f.eta0,
+                      "Selections per learning pass, in units of max(control points, vertices) (default 1; paper and som 10)")
+      ->check(within(ranges::kEta0));
+  command->add_option("--eta1", f.eta1, "Learning restarts after foldovers (paper method; default 5)")->check(within(ranges::kEta1));
+  command->add_option("--finish-sweeps", f.finishSweeps, "Relaxation sweeps of the fold-free finish (default 0: automatic)")
+      ->check(within(ranges::kFinishSweeps));
+  command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades")
+      ->check(within(ranges::kFinishPullSweeps));
+  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy, and of the template's own sphere map (default 1)")
+      ->check(within(ranges::kFinishLambda));
+  command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere")
+      ->check(within(ranges::kFinishSphereEta));
   command->add_option("--finish-coverage-rounds", f.finishCoverageRounds,
                       "Passes of the repair that closes gaps between the fit and the target (0: none; default 10)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(within(ranges::kFinishCoverageRounds));
   command->add_option("--finish-refine-passes", f.finishRefinePasses,
                       "Local refinements around faces still flipped or crossing after the repairs (0: none; default 6)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(within(ranges::kFinishRefinePasses));
   command->add_option("--finish-retries", f.finishRetries,
                       "Attempts of the finish again, from a slightly tilted start, while faces are left flipped or crossing "
                       "(the best is kept; 0: none; default 2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(within(ranges::kFinishRetries));
   command->add_option("--write-target", o->writeTarget, "Also write the target as placed (primitives: the tessellation used)");
   command->add_option("--preview", o->preview, "Write a PNG: the template as placed | the fit | the fit coloured by error");
   command->add_option("--progress", o->progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
   command->add_flag("--verbose", f.verbose, "More log lines");
   command->callback([o] {
     FitRequest& request = o->request;
-    formatFromPath(o->output);
-    if (!canWrite(formatFromPath(o->output))) writeMesh(Mesh{}, o->output);  // throws the read-only message
-    refuseInputs(o->output, request);
-    if (!o->report.empty()) refuseInputs(o->report, request);
-    if (!o->preview.empty()) checkPreviewPath(o->preview), refuseInputs(o->preview, request);
-    if (!o->writeTarget.empty()) formatFromPath(o->writeTarget), refuseInputs(o->writeTarget, request);
+    requireWritableMeshFormat(o->output);
+    if (!o->preview.empty()) checkPreviewPath(o->preview);
+    if (!o->writeTarget.empty()) requireWritableMeshFormat(o->writeTarget);
+    checkOutputs({{"-o", o->output}, {"--report", o->report}, {"--preview", o->preview}, {"--write-target", o->writeTarget}},
+                 {{"TEMPLATE", request.templateInput}, {"TARGET", request.targetInput}, {"--features", request.featuresFile}});
     const std::unique_ptr<ProgressSink> progress = makeProgressSink(o->progress);
     request.options.method = parseMethod(o->method);
     if (o->density == "auto") request.options.density = DensityMode::Auto;
@@ -103,7 +110,6 @@ void addFitCommand(CLI::App& app) {
     if (o->placement == "auto") request.placement = PlacementMode::Auto;
     else if (o->placement == "none") request.placement = PlacementMode::None;
     else throw InputError("--placement: unknown mode '" + o->placement + "' (auto or none)");
-    if (request.options.threads < 0) throw InputError("--threads: must be 0 (all cores) or more");
 
     const int threads = request.options.threads > 0 ? request.options.threads : int(std::thread::hardware_concurrency());
     tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(std::max(threads, 1)));
@@ -111,6 +117,11 @@ void addFitCommand(CLI::App& app) {
     const std::unique_ptr<FitBackend> backend = makeBackend(o->backend, o->device, threads, backendDescription);
     const auto started = std::chrono::steady_clock::now();
     PreparedFit prepared = prepareFit(request);
+    if (!o->writeTarget.empty() && prepared.targetMesh.triangles.empty())
+      throw InputError(o->writeTarget + ": --write-target: a point-cloud target has no faces to write");
+    // The counts the options derive from the mesh sizes (selections a pass) are bounded now,
+    // before anything is allocated for them; runFit resolves them again.
+    resolveParameters(request.options, prepared.problem.start.size(), prepared.target->controlPoints().size());
     // Said only once the inputs passed their checks: a refusal stays one line.
     std::fprintf(stderr, "sdm fit: backend %s\n", backendDescription.c_str());
     FitOutcome outcome = runFit(prepared.problem, request.options, *backend, *progress);
@@ -150,10 +161,7 @@ void addFitCommand(CLI::App& app) {
       file.commit();
     }
     if (!o->preview.empty()) writeFitPreview(prepared, outcome.positions, o->preview);
-    if (!o->writeTarget.empty()) {
-      if (prepared.targetMesh.triangles.empty()) throw InputError(o->writeTarget + ": a point-cloud target has no faces to write");
-      writeMesh(prepared.targetMesh, o->writeTarget);
-    }
+    if (!o->writeTarget.empty()) writeMesh(prepared.targetMesh, o->writeTarget);
   });
 }
 

@@ -16,6 +16,8 @@
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
 #include "mesh/weld.h"
+#include "option_ranges.h"
+#include "output_checks.h"
 #include "primitives/primitives.h"
 #include "render/colour_map.h"
 #include "render/error_colouring.h"
@@ -119,9 +121,6 @@ void run(const RenderOptions& o) {
   const Colouring colouring = parseColouring(o.color);
   const UpAxis up = parseUp(o.up, o);
   const RendererChoice rendererChoice = o.renderer.empty() ? rendererChoiceFromEnvironment() : parseRendererChoice(o.renderer);
-  if (o.size < 16 || o.size > 8192) throw InputError("--size: must be between 16 and 8192 pixels");
-  if (o.views < 1 || o.views > 6) throw InputError("--views: must be between 1 and 6 (front, side, top, three-quarter, back, bottom)");
-  if (!(o.errorMax >= 0.0f) || !std::isfinite(o.errorMax)) throw InputError("--error-max: must be a positive distance");
   const int columns = columnsFor(o.views), rows = (o.views + columns - 1) / columns;
   if (double(columns) * o.size * rows * o.size > double(1 << 27))
     throw InputError("--size: " + std::to_string(o.views) + " views of " + std::to_string(o.size) + " pixels would make a " +
@@ -131,8 +130,7 @@ void run(const RenderOptions& o) {
   if (measured && o.target.empty())
     throw InputError("--color " + o.color + ": needs --target (the surface the mesh is measured against)");
   requirePngPath(o.output, "-o");
-  refuseOverwritingInput(o.output, o.mesh);
-  if (!o.target.empty()) refuseOverwritingInput(o.output, o.target);
+  checkOutputs({{"-o", o.output}}, {{"MESH", o.mesh}, {"--target", o.target}});
 
   const Mesh mesh = readSubject(o.mesh);
   std::optional<LoadedTarget> target;
@@ -194,8 +192,9 @@ void addRenderCommand(CLI::App& app) {
   command->add_option("MESH", o->mesh, "Mesh file or primitive")->required();
   command->add_option("-o,--output", o->output, "PNG file")->required();
   command->add_option("--target", o->target, "Target (mesh file, point cloud or primitive): drawn as a faint ghost, measured by --color");
-  command->add_option("--views", o->views, "Number of views, 1 to 6: front, side, top, three-quarter, back, bottom (default 4)");
-  command->add_option("--size", o->size, "Pixels per view (default 512)");
+  command->add_option("--views", o->views, "Number of views: front, side, top, three-quarter, back, bottom (default 4)")
+      ->check(within(ranges::kViews));
+  command->add_option("--size", o->size, "Pixels per view (default 512)")->check(within(ranges::kSize));
   command->add_option("--color", o->color,
                       "shaded (default), error (distance to --target), labels (anchor vs free vertices) or flips "
                       "(faces flipped against --target)");
@@ -203,7 +202,8 @@ void addRenderCommand(CLI::App& app) {
   command->add_option("--renderer", o->renderer,
                       "auto (default: Vulkan when a device opens, else software), vulkan (fail without a device) or software; "
                       "default from SDM_RENDERER");
-  command->add_option("--error-max", o->errorMax, "Distance at the top of the error colour bar (default: the largest measured)");
+  command->add_option("--error-max", o->errorMax, "Distance at the top of the error colour bar (default 0: the largest measured)")
+      ->check(within(ranges::kErrorMax));
   command->callback([o] { run(*o); });
 }
 
