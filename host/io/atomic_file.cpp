@@ -82,7 +82,8 @@ void checkOutputDestination(const std::filesystem::path& destination, const std:
   const std::filesystem::path folder = destination.parent_path().empty() ? "." : destination.parent_path();
   std::error_code error;
   if (!std::filesystem::is_directory(folder, error))
-    throw InputError(destination.string() + ": the output folder '" + folder.string() + "' does not exist" + where);
+    throw InputError(destination.string() + ": the output folder '" + folder.string() + "' " +
+                     (std::filesystem::exists(folder, error) ? "is not a folder" : "does not exist") + where);
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
     throw InputError(destination.string() + ": cannot write in the output folder '" + folder.string() + "'" + where);
 }
