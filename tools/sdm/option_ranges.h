@@ -1,7 +1,8 @@
 #pragma once
-// What every numeric option of the sdm commands accepts, in one place (README and docs/fitting.md
-// list the same ranges; `sdm CMD --help` prints them from here). Each range says why it ends where
-// it does. The primitive parameters' own ranges are in primitives/primitive_shapes.h.
+// What every numeric option of the sdm commands accepts, in one place: `sdm CMD --help` prints
+// these, README's table of option ranges lists them (tests/cli/option_docs_test.cpp compares the
+// two), and each says why it ends where it does. The primitive parameters' own limits are in
+// primitives/primitive_shapes.h.
 #include <cstdint>
 #include <limits>
 

@@ -1,0 +1,62 @@
+// README's table of option ranges says what `sdm CMD --help` says (which prints the ranges the
+// checks use), row for row, and lists every option that has a range.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "support/test_support.h"
+
+using namespace sdm::test;
+
+namespace {
+
+using Ranges = std::map<std::pair<std::string, std::string>, std::string>;  // (command, option) -> range
+
+// Rows "| `fit` | `--eta0` | 0.001 to 1000 | 1 |" of README's "Option ranges" table.
+Ranges readmeRanges() {
+  std::istringstream readme(readFile(std::filesystem::path(SDM_SOURCE_DIR) / "README.md"));
+  const std::regex row(R"(^\| `([a-z]+)` \| `(--[a-z0-9-]+)` \| ([^|]+?) \| [^|]+\|$)");
+  Ranges ranges;
+  std::string line;
+  std::smatch m;
+  while (std::getline(readme, line))
+    if (std::regex_match(line, m, row)) ranges[{m[1], m[2]}] = m[3];
+  return ranges;
+}
+
+// Help lines "  --eta0 FLOAT:0.001 to 1000  Selections ..." (CLI11 writes TYPE:range).
+Ranges helpRanges(const std::string& command) {
+  const CommandResult help = runSdm(command + " --help");
+  REQUIRE(help.exitCode == 0);
+  const std::regex option(R"((--[a-z0-9-]+) [A-Z]+:(.*? to \S+))");
+  Ranges ranges;
+  std::istringstream lines(help.out);
+  std::string line;
+  std::smatch m;
+  while (std::getline(lines, line))
+    if (std::regex_search(line, m, option)) ranges[{command, m[1]}] = m[2];
+  return ranges;
+}
+
+}  // namespace
+
+TEST_CASE("README's option ranges are the ones sdm checks", "[cli][options][docs]") {
+  const Ranges documented = readmeRanges();
+  REQUIRE(documented.size() > 20);
+  Ranges checked;
+  for (const char* command : {"fit", "eval", "render", "primitive", "convert", "info", "devices"})
+    for (const auto& [key, range] : helpRanges(command)) checked[key] = range;
+  for (const auto& [key, range] : documented) {
+    INFO("README: " << key.first << " " << key.second << " " << range);
+    REQUIRE(checked.count(key) == 1);
+    CHECK(checked.at(key) == range);
+  }
+  for (const auto& [key, range] : checked) {
+    INFO("sdm " << key.first << " --help: " << key.second << " " << range);
+    CHECK(documented.count(key) == 1);
+  }
+}
