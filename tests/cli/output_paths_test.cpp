@@ -113,7 +113,7 @@ TEST_CASE("a missing output folder is refused before the fit, which then writes 
   expectRefusedIn(dir, "convert " + shellQuote(assetPath("cow.off").string()) + " missing/c.glb", {"(OUT)"});
 }
 
-TEST_CASE("--write-target with a point-cloud target is refused before the fit", "[cli][outputs]") {
+TEST_CASE("fit refuses --write-target with a point-cloud target before the fit", "[cli][outputs]") {
   const auto dir = scratchDir("outputs-cloud");
   std::string cloud = "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
                       "property float nx\nproperty float ny\nproperty float nz\nend_header\n";
