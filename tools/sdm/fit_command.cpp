@@ -36,7 +36,6 @@ FitMethod parseMethod(const std::string& text) {
   throw InputError("--method: unknown method '" + text + "' (sdm, paper or som)");
 }
 
-
 }  // namespace
 
 void addFitCommand(CLI::App& app) {
