@@ -64,10 +64,35 @@ nlohmann::json specJson(const PrimitiveSpec& s) {
 
 }  // namespace
 
+std::optional<Similarity> workingFrame(std::span<const glm::vec3> points) {
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
+  for (const glm::vec3& p : points)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+  if (!(lo.x <= hi.x)) return std::nullopt;  // no finite point: refused elsewhere
+  const double extent = glm::length(hi - lo);
+  const double offset = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+  if (extent >= kMinWorkingExtent && extent <= kMaxWorkingExtent && offset <= kMaxWorkingExtent) return std::nullopt;
+  if (!(extent > 0.0)) return std::nullopt;  // a single point: refused elsewhere
+  Similarity frame;
+  frame.scale = float(1.0 / extent);
+  frame.translation = glm::vec3(-0.5 * (lo + hi) / extent);
+  return frame;
+}
+
+namespace {
+
+glm::vec3 backToFile(const Similarity& frame, const glm::vec3& p) { return (p - frame.translation) / frame.scale; }
+
+}  // namespace
+
 LoadedTarget loadTarget(const std::string& path, std::size_t controlPoints, std::uint64_t seed) {
+  return loadTarget(readMesh(path), path, controlPoints, seed);
+}
+
+LoadedTarget loadTarget(Mesh file, const std::string& label, std::size_t controlPoints, std::uint64_t seed) {
   LoadedTarget target;
-  target.file = readMesh(path);
-  target.preparation = prepareTarget(target.file, path);
+  target.file = std::move(file);
+  target.preparation = prepareTarget(target.file, label);
   const PreparedTarget& p = target.preparation;
   target.proxy = std::make_unique<TargetSurface>(p.proxy.positions, p.proxy.triangles, nullptr, controlPoints, seed);
   if (p.source != ProxySource::Input || p.simplified) {
@@ -121,13 +146,24 @@ PreparedFit prepareFit(const FitRequest& request) {
   out.inputs["template"]["faces"] = out.templateMesh.faceCount();
   out.welded = weld(out.templateMesh);
 
-  // The target: a primitive, or a file of any kind, prepared (target_preparation.h).
+  // The target: a primitive, or a file of any kind, prepared (target_preparation.h). Both are
+  // taken into a working frame first when the file's scale needs one (the target's, or the
+  // template's when the target is a primitive placed inside it).
   out.targetIsPrimitive = isPrimitiveInput(request.targetInput);
   const FitOptions& options = request.options;
   PrimitiveSpec targetSpec;
   std::optional<LoadedTarget> loaded;
+  Mesh targetFile;
   if (out.targetIsPrimitive) targetSpec = parsePrimitiveSpec(request.targetInput);
-  else loaded = loadTarget(request.targetInput, options.targetPoints, options.seed);
+  else targetFile = readMesh(request.targetInput);
+  if (!out.targetIsPrimitive) out.frame = workingFrame(targetFile.positions);
+  else if (!out.templateIsPrimitive) out.frame = workingFrame(out.welded.positions);
+  if (out.frame) {
+    for (glm::vec3& p : out.welded.positions) p = out.frame->apply(p);
+    for (glm::vec3& p : targetFile.positions) p = out.frame->apply(p);
+    out.inputs["working_frame"] = similarityJson(*out.frame);
+  }
+  if (!out.targetIsPrimitive) loaded = loadTarget(std::move(targetFile), request.targetInput, options.targetPoints, options.seed);
 
   // Features: check indices against the template now, before any work.
   std::vector<FeaturePair> features;
@@ -191,7 +227,7 @@ PreparedFit prepareFit(const FitRequest& request) {
   out.problem.triangles = out.welded.triangles;
   out.problem.target = out.target.get();
   for (const FeaturePair& f : features) {
-    glm::vec3 point = f.point;
+    glm::vec3 point = out.frame && !f.targetVertex ? out.frame->apply(f.point) : f.point;
     if (f.targetVertex) {
       if (*f.targetVertex >= targetVertices.size())
         throw InputError(request.featuresFile + ": target vertex " + std::to_string(*f.targetVertex) +
@@ -204,6 +240,8 @@ PreparedFit prepareFit(const FitRequest& request) {
     const TargetPoint onTarget = out.target->closest(point);
     out.problem.features.push_back({out.welded.welding.toWelded[f.vertex], onTarget.point, onTarget.normal});
   }
+  if (out.frame)
+    for (glm::vec3& p : out.targetMesh.positions) p = backToFile(*out.frame, p);
   return out;
 }
 
@@ -221,9 +259,13 @@ Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPo
   Mesh mesh = prepared.templateMesh;
   scatterWeldedPositions(prepared.welded.welding, weldedPositions, mesh.positions);
   mesh.normals = recomputeNormals(prepared.welded.welding, weldedPositions, prepared.welded.triangles);
+  // Distances in the files' units.
+  const float unit = prepared.frame ? 1.0f / prepared.frame->scale : 1.0f;
+  if (prepared.frame)
+    for (glm::vec3& p : mesh.positions) p = backToFile(*prepared.frame, p);
   std::vector<float> weldedError(weldedPositions.size());
   tbb::parallel_for(std::size_t(0), weldedPositions.size(), [&](std::size_t v) {
-    weldedError[v] = prepared.target->closest(weldedPositions[v]).distance;
+    weldedError[v] = unit * prepared.target->closest(weldedPositions[v]).distance;
   });
   ScalarAttribute error{"_ERROR", std::vector<float>(mesh.vertexCount())};
   for (std::size_t i = 0; i < mesh.vertexCount(); ++i) error.values[i] = weldedError[prepared.welded.welding.toWelded[i]];
@@ -233,7 +275,7 @@ Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPo
     const DataSupport support(*prepared.dataReference());
     std::vector<float> weldedSupport(weldedPositions.size());
     tbb::parallel_for(std::size_t(0), weldedPositions.size(),
-                      [&](std::size_t v) { weldedSupport[v] = support.distance(weldedPositions[v]); });
+                      [&](std::size_t v) { weldedSupport[v] = unit * support.distance(weldedPositions[v]); });
     ScalarAttribute distance{"_SUPPORT", std::vector<float>(mesh.vertexCount())};
     for (std::size_t i = 0; i < mesh.vertexCount(); ++i) distance.values[i] = weldedSupport[prepared.welded.welding.toWelded[i]];
     mesh.scalars.push_back(std::move(distance));

@@ -44,6 +44,16 @@ struct LoadedTarget {
 /// Reads and prepares a target file. `controlPoints` and `seed` resample the proxy (0: its
 /// vertices). Throws InputError when the file has nothing to fit.
 LoadedTarget loadTarget(const std::string& path, std::size_t controlPoints = 0, std::uint64_t seed = 1);
+/// Prepares a target already read (`label` names it in messages).
+LoadedTarget loadTarget(Mesh file, const std::string& label, std::size_t controlPoints, std::uint64_t seed);
+
+/// Coordinates whose extent or offset lies outside [kMinWorkingExtent, kMaxWorkingExtent] are
+/// taken into a working frame (centred, diagonal 1) for the fit and back for the output: float
+/// arithmetic on squared lengths overflows near 1e19 and loses all precision near 1e-19. Returns
+/// the similarity into that frame, or nothing when the points need none.
+inline constexpr float kMinWorkingExtent = 1e-4f;
+inline constexpr float kMaxWorkingExtent = 1e4f;
+std::optional<Similarity> workingFrame(std::span<const glm::vec3> points);
 
 struct PreparedFit {
   Mesh templateMesh;  // as read or generated: the content the output keeps
@@ -53,7 +63,10 @@ struct PreparedFit {
   float snapReach = 0.0f;  // > 0: the fit is moved onto the data within this reach (the proxy does not hold it)
   std::vector<std::uint8_t> proxyOnData;  // PreparedTarget::proxyOnData
   float supportReach = 0.0f;              // PreparedTarget::supportReach
-  Mesh targetMesh;    // the target as placed, or a prepared target's proxy
+  Mesh targetMesh;    // the target as placed, or a prepared target's proxy (in the file's units)
+  /// The working frame the fit ran in (workingFrame), when the inputs' scale needed one; the
+  /// output is taken back to the files' units.
+  std::optional<Similarity> frame;
   FitProblem problem;
   bool templateIsPrimitive = false, targetIsPrimitive = false;
   nlohmann::json inputs;  // what was read and where it was placed, for the report
