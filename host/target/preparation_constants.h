@@ -15,8 +15,9 @@ inline constexpr unsigned kOutlierNeighbours = 16;
 /// through its bounding box).
 inline constexpr double kOutlierSpacings = 4.0;
 /// A point farther than this many average spacings from the reconstructed surface is an outlier
-/// of the data (it is not fitted, and coverage does not count it).
-inline constexpr double kOutlierSurfaceSpacings = 6.0;
+/// of the data (it is not fitted, and coverage does not count it): scan noise stays within about
+/// half a spacing, and a point this far is farther than the 1 % of the diagonal coverage allows.
+inline constexpr double kOutlierSurfaceSpacings = 2.5;
 /// Neighbours (points) of the jet fits that estimate normals and smooth points, and of the
 /// spanning tree that orients normals: CGAL's recommended 18.
 inline constexpr unsigned kNormalNeighbours = 18;
@@ -31,9 +32,12 @@ inline constexpr std::size_t kMaxReconstructionPoints = 60000;
 /// Share of points whose normals the spanning tree may leave unoriented before the cloud counts
 /// as not one closed sheet (several scans, a height field) and is wrapped instead.
 inline constexpr double kMaxUnorientedShare = 0.02;
-/// Share of the surface area that pieces other than the largest may hold and still be left out of
-/// the closed surface (loose bits of a scan); with more, all pieces are wrapped together.
+/// Share of the surface area below which a piece is left out of the closed surface (a loose bit
+/// of a scan); larger pieces are kept and joined.
 inline constexpr double kMaxDroppedAreaShare = 0.01;
+/// Pieces nearer than this share of the diagonal touch or overlap: a tube cannot join them
+/// cleanly, and they are wrapped together instead.
+inline constexpr double kMinBridgeGapShare = 1e-3;
 /// Vertices (count) up to which handles are cut: the shortest-cycle search visits every vertex.
 inline constexpr std::size_t kMaxHandleCutVertices = 30000;
 /// Base points (count) from which the shortest cycle around a handle is searched: the shortest

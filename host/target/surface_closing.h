@@ -1,8 +1,8 @@
 #pragma once
-// From a consistently oriented soup to one closed surface: borders that coincide are stitched, the
-// largest connected piece is kept,
-// every boundary cycle (a hole, the open side of a scan) is closed by a refined and faired patch
-// (CGAL's triangulate_refine_and_fair_hole, Liepa 2003), and the result is turned outward.
+// From a consistently oriented soup to closed pieces: borders that coincide are stitched, the soup
+// is split into its connected pieces, and every boundary cycle of a piece (a hole, the open side of
+// a scan) is closed by a refined and faired patch (CGAL's triangulate_refine_and_fair_hole, Liepa
+// 2003); each piece is turned outward.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -11,21 +11,28 @@
 
 namespace sdm {
 
-struct ClosedSurface {
-  TriangleSoup surface;            // valid only when `closed`
-  std::vector<std::uint8_t> onData;  // per triangle of `surface`: 1 for the input's, 0 for the patches
-  bool closed = false;             // every hole was closed
+struct ClosedPiece {
+  TriangleSoup surface;
+  std::vector<std::uint8_t> onData;  // per triangle: 1 for the input's, 0 for the patches
+  double dataArea = 0.0;             // of its input triangles
+  bool closed = false;               // every hole was closed
+};
+
+struct ClosedPieces {
+  std::vector<ClosedPiece> pieces;  // the kept pieces, largest data area first
   std::size_t bordersStitched = 0;  // border edge pairs at one place joined into one edge
-  std::size_t components = 0;      // connected pieces of the input, once stitched
+  std::size_t components = 0;       // connected pieces of the input, once stitched
   std::size_t componentsDropped = 0;
-  double areaDropped = 0.0;        // of the pieces dropped
+  double areaDropped = 0.0;         // of the pieces dropped
   std::size_t holes = 0;
   std::size_t holesClosed = 0;
   std::size_t holeVerticesAdded = 0;  // by the patches' refinement
-  double areaAdded = 0.0;          // by the patches
-  bool reversed = false;           // its triangles were turned to face outward
+  double areaAdded = 0.0;             // by the patches
+  std::size_t turnedOutward = 0;      // pieces whose triangles were turned to face outward
+  bool closed() const;                // every kept piece is closed
 };
 
-ClosedSurface closeLargestComponent(const TriangleSoup& oriented);
+/// Pieces whose area is below `minAreaShare` of the whole are dropped (loose bits of a scan).
+ClosedPieces closePieces(const TriangleSoup& oriented, double minAreaShare);
 
 }  // namespace sdm

@@ -17,6 +17,7 @@
 #include "target/cloud_reconstruction.h"
 #include "target/convex_hull.h"
 #include "target/handle_cutting.h"
+#include "target/piece_bridging.h"
 #include "target/preparation_constants.h"
 #include "target/soup_repair.h"
 #include "target/surface_closing.h"
@@ -113,11 +114,12 @@ double diagonalOf(std::span<const glm::vec3> points) {
 // genus 0, outward, no degenerate face. Records why not in `counts`.
 bool acceptable(const TriangleSoup& surface, nlohmann::json& counts) {
   const MeshReport report = inspectMesh(asMesh(surface), MeshIdentity::ByIndex);
-  counts["vertices"] = report.vertices;
-  counts["triangles"] = report.faces;
-  counts["components"] = report.components;
-  counts["genus"] = report.genus ? nlohmann::json(*report.genus) : nlohmann::json(nullptr);
-  if (!report.fittable()) counts["refused_because"] = report.problems.front().what;
+  nlohmann::json& result = counts["result"];
+  result["vertices"] = report.vertices;
+  result["triangles"] = report.faces;
+  result["components"] = report.components;
+  result["genus"] = report.genus ? nlohmann::json(*report.genus) : nlohmann::json(nullptr);
+  if (!report.fittable()) result["refused_because"] = report.problems.front().what;
   return report.fittable();
 }
 
@@ -216,32 +218,45 @@ TriangleSoup meshProxy(const TriangleSoup& finite, double diagonal, PreparedTarg
   out.dataTriangles = repair.soup.triangles;
 
   StepTimer closeStep(out.steps, "close_holes");
-  ClosedSurface closed = closeLargestComponent(repair.soup);
+  ClosedPieces closed = closePieces(repair.soup, kMaxDroppedAreaShare);
   const double area = soupArea(repair.soup);
-  const double droppedShare = area > 0.0 ? closed.areaDropped / area : 0.0;
-  closeStep.counts()["borders_stitched"] = closed.bordersStitched;
-  closeStep.counts()["components"] = closed.components;
-  closeStep.counts()["components_dropped"] = closed.componentsDropped;
-  closeStep.counts()["area_dropped_share"] = droppedShare;
-  closeStep.counts()["holes"] = closed.holes;
-  closeStep.counts()["holes_closed"] = closed.holesClosed;
-  closeStep.counts()["vertices_added"] = closed.holeVerticesAdded;
-  closeStep.counts()["area_added"] = closed.areaAdded;
-  closeStep.counts()["turned_outward"] = closed.reversed;
-  bool accepted = false;
-  if (closed.closed && droppedShare <= kMaxDroppedAreaShare) accepted = acceptable(closed.surface, closeStep.counts());
-  closeStep.counts()["accepted"] = accepted;
+  nlohmann::json& counts = closeStep.counts();
+  counts["borders_stitched"] = closed.bordersStitched;
+  counts["components"] = closed.components;
+  counts["components_dropped"] = closed.componentsDropped;
+  counts["area_dropped_share"] = area > 0.0 ? closed.areaDropped / area : 0.0;
+  counts["holes"] = closed.holes;
+  counts["holes_closed"] = closed.holesClosed;
+  counts["vertices_added"] = closed.holeVerticesAdded;
+  counts["area_added"] = closed.areaAdded;
+  counts["turned_outward"] = closed.turnedOutward;
+  // Pieces that lie apart are joined by thin tubes; pieces that touch or nest are wrapped.
+  std::optional<TriangleSoup> surface;
+  std::vector<std::uint8_t> onData;
+  if (closed.closed() && closed.pieces.size() == 1) {
+    surface = std::move(closed.pieces.front().surface);
+    onData = std::move(closed.pieces.front().onData);
+  } else if (closed.closed()) {
+    std::optional<BridgedPieces> bridged = bridgePieces(closed.pieces, kMinBridgeGapShare * diagonal);
+    counts["bridges"] = bridged ? bridged->bridges : 0;
+    if (bridged) {
+      counts["longest_bridge"] = bridged->longestBridge;
+      surface = std::move(bridged->surface);
+      onData = std::move(bridged->onData);
+    }
+  }
+  const bool accepted = surface && acceptable(*surface, counts);
+  counts["accepted"] = accepted;
   closeStep.close();
+  out.proxyHoldsData = closed.componentsDropped == 0;
   if (accepted) {
     out.source = ProxySource::ClosedHoles;
-    out.proxyHoldsData = closed.componentsDropped == 0;
-    out.proxyOnData = std::move(closed.onData);
-    return std::move(closed.surface);
+    out.proxyOnData = std::move(onData);
+    return std::move(*surface);
   }
-  if (closed.closed && droppedShare <= kMaxDroppedAreaShare)
-    if (std::optional<HandleCuts> cut = withHandlesCut(closed.surface, closed.onData, out.steps)) {
+  if (surface)
+    if (std::optional<HandleCuts> cut = withHandlesCut(*surface, onData, out.steps)) {
       out.source = ProxySource::CutHandles;
-      out.proxyHoldsData = closed.componentsDropped == 0;
       out.proxyOnData = std::move(cut->onData);
       return std::move(cut->surface);
     }
@@ -397,8 +412,8 @@ nlohmann::json PreparedTarget::toJson() const {
 std::string targetPointsProblem(std::span<const glm::vec3> finitePoints) {
   if (finitePoints.empty()) return "has no finite point";
   if (finitePoints.size() < kMinTargetPoints)
-    return "has only " + std::to_string(finitePoints.size()) + " finite points; a target needs at least " +
-           std::to_string(kMinTargetPoints);
+    return "has only " + std::to_string(finitePoints.size()) + " distinct finite point" + (finitePoints.size() == 1 ? "" : "s") +
+           "; a target needs at least " + std::to_string(kMinTargetPoints);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const glm::vec3& p : finitePoints) mean += Eigen::Vector3d(p.x, p.y, p.z);
   mean /= double(finitePoints.size());
@@ -409,7 +424,6 @@ std::string targetPointsProblem(std::span<const glm::vec3> finitePoints) {
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   const Eigen::Vector3d extent = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt();  // ascending
-  if (!(extent[2] > 0.0)) return "has all its points at one position";
   if (extent[1] <= kCollinearShare * extent[2]) return "has all its points on one line";
   return {};
 }

@@ -78,7 +78,8 @@ struct PreparedTarget {
 /// nothing to fit: no finite point, fewer than kMinTargetPoints, or all points on one line.
 PreparedTarget prepareTarget(const Mesh& target, const std::string& label);
 
-/// Why the points cannot be fitted as a target ("has no finite point"), or empty when they can.
+/// Why the points (distinct and finite) cannot be fitted as a target ("has no finite point"), or
+/// empty when they can.
 std::string targetPointsProblem(std::span<const glm::vec3> finitePoints);
 
 }  // namespace sdm

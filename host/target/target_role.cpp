@@ -54,9 +54,12 @@ std::string TargetRole::summary() const {
 TargetRole assessTarget(const Mesh& mesh, const MeshReport& report) {
   TargetRole role;
   std::vector<glm::vec3> finite;
-  finite.reserve(mesh.positions.size());
-  for (const glm::vec3& p : mesh.positions)
+  const Welding welding = weldByPosition(mesh.positions);
+  finite.reserve(welding.weldedCount());
+  for (std::uint32_t w = 0; w < welding.weldedCount(); ++w) {
+    const glm::vec3& p = mesh.positions[welding.firstFileVertex[w]];
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite.push_back(p);
+  }
   role.problem = targetPointsProblem(finite);
   role.usable = role.problem.empty();
   if (!role.usable) return role;

@@ -16,7 +16,7 @@ double soupArea(const TriangleSoup& soup) {
   return area;
 }
 
-TriangleSoup largestPiece(const TriangleSoup& soup, double& areaShare) {
+std::vector<TriangleSoup> splitPieces(const TriangleSoup& soup) {
   std::vector<std::uint32_t> parent(soup.positions.size());
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&parent](std::uint32_t x) {
@@ -24,26 +24,39 @@ TriangleSoup largestPiece(const TriangleSoup& soup, double& areaShare) {
     return x;
   };
   for (const glm::uvec3& t : soup.triangles) parent[find(t.x)] = find(t.y), parent[find(t.y)] = find(t.z);
-  std::vector<double> area(soup.positions.size(), 0.0);
-  double total = 0.0;
-  for (const glm::uvec3& t : soup.triangles) {
-    const double a = triangleArea(soup.positions[t.x], soup.positions[t.y], soup.positions[t.z]);
-    area[find(t.x)] += a, total += a;
-  }
-  const std::uint32_t largest = std::uint32_t(std::max_element(area.begin(), area.end()) - area.begin());
-  areaShare = total > 0.0 ? area[largest] / total : 0.0;
-  TriangleSoup piece;
+  std::vector<std::uint32_t> pieceOfRoot(soup.positions.size(), ~0u);
+  std::vector<TriangleSoup> pieces;
   std::vector<std::uint32_t> index(soup.positions.size(), ~0u);
   for (const glm::uvec3& t : soup.triangles) {
-    if (find(t.x) != largest) continue;
+    std::uint32_t& piece = pieceOfRoot[find(t.x)];
+    if (piece == ~0u) piece = std::uint32_t(pieces.size()), pieces.emplace_back();
+    TriangleSoup& out = pieces[piece];
     glm::uvec3 renumbered;
     for (int k = 0; k < 3; ++k) {
-      if (index[t[k]] == ~0u) index[t[k]] = std::uint32_t(piece.positions.size()), piece.positions.push_back(soup.positions[t[k]]);
+      if (index[t[k]] == ~0u) index[t[k]] = std::uint32_t(out.positions.size()), out.positions.push_back(soup.positions[t[k]]);
       renumbered[k] = index[t[k]];
     }
-    piece.triangles.push_back(renumbered);
+    out.triangles.push_back(renumbered);
   }
-  return piece;
+  std::vector<double> area(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) area[i] = soupArea(pieces[i]);
+  std::vector<std::size_t> order(pieces.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
+  std::vector<TriangleSoup> sorted;
+  for (std::size_t i : order) sorted.push_back(std::move(pieces[i]));
+  return sorted;
+}
+
+TriangleSoup largestPiece(const TriangleSoup& soup, double& areaShare) {
+  std::vector<TriangleSoup> pieces = splitPieces(soup);
+  if (pieces.empty()) {
+    areaShare = 0.0;
+    return {};
+  }
+  const double total = soupArea(soup);
+  areaShare = total > 0.0 ? soupArea(pieces.front()) / total : 0.0;
+  return std::move(pieces.front());
 }
 
 bool orientOutward(TriangleSoup& closed) {

@@ -15,8 +15,10 @@ struct TriangleSoup {
 /// Sum of the triangles' areas.
 double soupArea(const TriangleSoup& soup);
 
-/// The connected piece (triangles sharing vertices) of largest area, vertices renumbered; its
-/// share of the area in `areaShare`.
+/// The connected pieces (triangles sharing vertices), vertices renumbered, largest area first.
+std::vector<TriangleSoup> splitPieces(const TriangleSoup& soup);
+
+/// The connected piece of largest area; its share of the area in `areaShare`.
 TriangleSoup largestPiece(const TriangleSoup& soup, double& areaShare);
 
 /// Turns a closed surface's triangles outward if they face in (signed volume below zero).
