@@ -35,6 +35,12 @@ std::string errorLegendTitle(float maxDistance, float targetDiagonal) {
   return title;
 }
 
+std::string supportLegendTitle(float maxDistance, float dataDiagonal) {
+  std::string title = "distance to the nearest data, max " + scaleNumber(maxDistance);
+  if (dataDiagonal > 0.0f) title += " (" + scaleNumber(100.0 * maxDistance / dataDiagonal) + "% of the diagonal)";
+  return title;
+}
+
 Image colourBarLegend(int width, int scale, float maxValue, const std::string& title) {
   const int u = scale;
   const int height = (kPad + kLine + kGap + kBar + kTick + kGap + kLine + kPad) * u;

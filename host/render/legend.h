@@ -25,6 +25,9 @@ Image swatchLegend(int width, int scale, const std::vector<Swatch>& swatches, co
 
 /// "DISTANCE TO TARGET, MAX 0.0123 (1.23% OF THE DIAGONAL)": the title of an error colour bar.
 std::string errorLegendTitle(float maxDistance, float targetDiagonal);
+/// "distance to the nearest data, max 0.012 (0.8% of the diagonal)"; no percentage when the
+/// diagonal is 0 (unknown).
+std::string supportLegendTitle(float maxDistance, float dataDiagonal);
 
 /// The number as a colour bar shows it: three significant digits, no exponent for ordinary sizes.
 std::string scaleNumber(double value);

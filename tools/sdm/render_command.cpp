@@ -9,6 +9,8 @@
 
 #include "commands.h"
 #include "core/errors.h"
+#include "eval/data_support.h"
+#include "pipeline/fit_job.h"
 #include "eval/quality.h"
 #include "fit/foldover.h"
 #include "fit/target_surface.h"
@@ -19,6 +21,7 @@
 #include "option_ranges.h"
 #include "output_checks.h"
 #include "primitives/primitives.h"
+#include "render/colour_map.h"
 #include "render/colour_map.h"
 #include "render/error_colouring.h"
 #include "render/figure.h"
@@ -34,7 +37,7 @@ namespace {
 // for a mesh written with float text).
 constexpr float kAnchorFraction = 0.002f;
 
-enum class Colouring { Shaded, Error, Labels, Flips };
+enum class Colouring { Shaded, Error, Labels, Flips, Support };
 
 struct RenderOptions {
   std::string mesh, target, output, color = "shaded", up = "auto";
@@ -48,7 +51,8 @@ Colouring parseColouring(const std::string& text) {
   if (text == "error") return Colouring::Error;
   if (text == "labels") return Colouring::Labels;
   if (text == "flips") return Colouring::Flips;
-  throw InputError("--color: unknown colouring '" + text + "' (shaded, error, labels or flips)");
+  if (text == "support") return Colouring::Support;
+  throw InputError("--color: unknown colouring '" + text + "' (shaded, error, labels, flips or support)");
 }
 
 bool isPrimitiveInput(const std::string& input) { return looksLikePrimitiveSpec(input) && !std::filesystem::exists(input); }
@@ -126,13 +130,20 @@ void run(const RenderOptions& o) {
     throw InputError("--size: " + std::to_string(o.views) + " views of " + std::to_string(o.size) + " pixels would make a " +
                      std::to_string(columns * o.size) + "x" + std::to_string(rows * o.size) +
                      " picture; at most 134 million pixels");
-  const bool measured = colouring != Colouring::Shaded;
+  // Support is the mesh's own _SUPPORT attribute (a fit onto a prepared target), or measured
+  // against a prepared --target.
+  const bool measured = colouring != Colouring::Shaded && colouring != Colouring::Support;
   if (measured && o.target.empty())
     throw InputError("--color " + o.color + ": needs --target (the surface the mesh is measured against)");
   requirePngPath(o.output, "-o");
   checkOutputs({{"-o", o.output}}, {{"MESH", o.mesh}, {"--target", o.target}});
 
   const Mesh mesh = readSubject(o.mesh);
+  const auto supportAttribute =
+      std::find_if(mesh.scalars.begin(), mesh.scalars.end(), [](const ScalarAttribute& s) { return s.name == "_SUPPORT"; });
+  if (colouring == Colouring::Support && o.target.empty() && supportAttribute == mesh.scalars.end())
+    throw InputError("--color support: " + o.mesh +
+                     " has no _SUPPORT attribute (a fit onto a scan or cloud has one); give --target to measure it");
   std::optional<LoadedTarget> target;
   if (!o.target.empty()) target = loadTarget(o.target, measured);
 
@@ -158,6 +169,28 @@ void run(const RenderOptions& o) {
     legend = swatchLegend(width, textScale,
                           {{palette::kAnchor, countOf(anchors, "anchor")}, {palette::kFree, countOf(distances.size() - anchors, "free")}},
                           "vertices within 0.2% of the target diagonal are anchors");
+  } else if (colouring == Colouring::Support && !o.target.empty()) {
+    // Measured inside the faces too, against the data the fit would be measured against.
+    const sdm::LoadedTarget prepared = sdm::loadTarget(o.target);
+    const std::optional<DataReference> reference = prepared.dataReference();
+    const TargetSurface& data = reference ? reference->data : *prepared.proxy;
+    const DataReference own{data, *prepared.proxy, {}, 0.0f};
+    const DataSupport support(reference ? *reference : own);
+    error = colourByError(mesh.positions, mesh.triangles, [&](std::span<const glm::vec3> points) {
+      std::vector<float> d(points.size());
+      for (std::size_t i = 0; i < points.size(); ++i) d[i] = support.distance(points[i]);
+      return d;
+    }, o.errorMax);
+    subject = error->renderMesh();
+    legend = colourBarLegend(width, textScale, error->scale, supportLegendTitle(error->largest, data.diagonal()));
+  } else if (colouring == Colouring::Support) {
+    const std::vector<float>& values = supportAttribute->values;
+    const float largest = values.empty() ? 0.0f : *std::max_element(values.begin(), values.end());
+    const float scale = o.errorMax > 0.0f ? o.errorMax : defaultErrorScale(values);
+    colours = errorColours(values, scale);
+    subject.vertexColours = colours;
+    subject.shading = 0.3f;
+    legend = colourBarLegend(width, textScale, scale, supportLegendTitle(largest, 0.0f));
   } else if (colouring == Colouring::Flips) {
     const std::vector<std::uint32_t> list = flippedFaces(mesh.triangles, mesh.positions, *target->surface);
     flipped.assign(mesh.triangles.size(), 0);
@@ -196,8 +229,9 @@ void addRenderCommand(CLI::App& app) {
       ->check(within(ranges::kViews));
   command->add_option("--size", o->size, "Pixels per view (default 512)")->check(within(ranges::kSize));
   command->add_option("--color", o->color,
-                      "shaded (default), error (distance to --target), labels (anchor vs free vertices) or flips "
-                      "(faces flipped against --target)");
+                      "shaded (default), error (distance to --target), labels (anchor vs free vertices), flips "
+                      "(faces flipped against --target) or support (distance to the nearest real data: the mesh's "
+                      "_SUPPORT attribute, or measured against --target)");
   command->add_option("--up", o->up, "Axis pointing up in the pictures: auto (default: z for a primitive target or mesh, as sdm's primitives stand, else y as most mesh files), x, y or z");
   command->add_option("--renderer", o->renderer,
                       "auto (default: Vulkan when a device opens, else software), vulkan (fail without a device) or software; "
