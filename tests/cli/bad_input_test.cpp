@@ -90,7 +90,7 @@ TEST_CASE("a truncated GLB is refused", "[cli][bad-input]") {
   expectOneLineRefusal(runSdm("info " + shellQuote(cut.string())), "cut.glb", "truncated");
 }
 
-TEST_CASE("readable but unfittable meshes: info names the reason and exits 2", "[cli][bad-input]") {
+TEST_CASE("readable meshes that cannot be templates: info --role template names the reason and exits 2", "[cli][bad-input]") {
   const auto dir = scratchDir("unfittable");
   struct Case {
     std::string name, contents, phrase;
@@ -107,9 +107,9 @@ TEST_CASE("readable but unfittable meshes: info names the reason and exits 2", "
     SECTION(c.name) {
       const auto path = dir / c.name;
       writeFile(path, c.contents);
-      const CommandResult result = runSdm("info " + shellQuote(path.string()));
+      const CommandResult result = runSdm("info --role template " + shellQuote(path.string()));
       CHECK(result.exitCode == 2);
-      CHECK_THAT(result.out, Catch::Contains("fit-able         no"));
+      CHECK_THAT(result.out, Catch::Contains("as template      no"));
       expectOneLineRefusal(result, c.name, c.phrase);
     }
   }
@@ -118,17 +118,65 @@ TEST_CASE("readable but unfittable meshes: info names the reason and exits 2", "
     writeFile(path,
               "OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n5 0 1\n"
               "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 4 6 5\n3 4 5 7\n3 5 6 7\n3 4 7 6\n");
-    expectOneLineRefusal(runSdm("info " + shellQuote(path.string())), "two.off", "more than one component");
+    expectOneLineRefusal(runSdm("info --role template " + shellQuote(path.string())), "two.off", "more than one component");
   }
   SECTION("genus 1: CGAL's knot1") {
-    expectOneLineRefusal(runSdm("info " + shellQuote(cgalMesh("knot1").string())), "knot1.off", "not genus 0");
+    expectOneLineRefusal(runSdm("info --role template " + shellQuote(cgalMesh("knot1").string())), "knot1.off", "not genus 0");
   }
   SECTION("a good mesh is fit-able") {
     const auto path = dir / "octahedron.off";
     writeFile(path, kOctahedronOff);
-    const CommandResult result = runSdm("info " + shellQuote(path.string()));
+    const CommandResult result = runSdm("info --role template " + shellQuote(path.string()));
     CHECK(result.exitCode == 0);
-    CHECK_THAT(result.out, Catch::Contains("fit-able         yes"));
+    CHECK_THAT(result.out, Catch::Contains("as template      yes"));
+    CHECK_THAT(result.out, Catch::Contains("as target        yes (ready as it is)"));
+  }
+}
+
+TEST_CASE("info reports both roles: an open mesh is no template but a target, a line of points neither", "[cli][bad-input]") {
+  const auto dir = scratchDir("roles");
+  const auto open = dir / "open.off";
+  writeFile(open, "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n");
+  const CommandResult result = runSdm("info " + shellQuote(open.string()));
+  CHECK(result.exitCode == 0);
+  CHECK_THAT(result.out, Catch::Contains("as template      no: open mesh"));
+  CHECK_THAT(result.out, Catch::Contains("as target        yes (1 hole to close)"));
+  CHECK(runSdm("info --role target " + shellQuote(open.string())).exitCode == 0);
+  const CommandResult json = runSdm("info --json " + shellQuote(open.string()));
+  CHECK_THAT(json.out, Catch::Contains("\"as_target\""));
+  CHECK_THAT(json.out, Catch::Contains("\"holes\": 1"));
+
+  const auto cloud = dir / "cloud.obj";
+  writeFile(cloud, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 1 1\n");
+  CHECK_THAT(runSdm("info " + shellQuote(cloud.string())).out,
+             Catch::Contains("as target        yes (a point cloud of 5 points: normals to estimate, surface to reconstruct)"));
+
+  const auto line = dir / "line.obj";
+  writeFile(line, "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 3 3 3\nv 4 4 4\n");
+  expectOneLineRefusal(runSdm("info " + shellQuote(line.string())), "line.obj", "has all its points on one line (nothing to fit)");
+}
+
+TEST_CASE("fit refuses a target with nothing to fit in one line and writes nothing", "[cli][bad-input]") {
+  const auto dir = scratchDir("nothing-to-fit");
+  struct Case {
+    std::string name, contents, phrase;
+  };
+  const std::vector<Case> cases = {
+      {"empty.obj", "", "no finite point"},
+      {"nan.obj", "v nan 0 0\nv 0 nan 0\nv 0 0 nan\nv nan nan nan\n", "no finite point"},
+      {"line.obj", "v 0 0 0\nv 1 2 3\nv 2 4 6\nv 3 6 9\nv 4 8 12\n", "all its points on one line"},
+      {"three.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "has only 3 distinct finite points"},
+  };
+  for (const Case& c : cases) {
+    SECTION(c.name) {
+      writeFile(dir / c.name, c.contents);
+      const auto output = dir / (c.name + ".glb");
+      const CommandResult result = runSdm("fit sphere:L1 " + shellQuote((dir / c.name).string()) + " -o " + shellQuote(output.string()));
+      CHECK(result.exitCode == 2);
+      CHECK_FALSE(std::filesystem::exists(output));
+      if (c.name != "empty.obj") expectOneLineRefusal(result, c.name, c.phrase);
+      else CHECK_THAT(result.err, Catch::Contains("empty.obj"));
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Running a whole fit from the tests, as `sdm fit` does, on the CPU backend or a given one.
+// Running a whole fit from the tests, as `sdm fit` does (moved onto a prepared target's data and
+// measured against it), on the CPU backend or a given one.
 #include <string>
 
 #include "eval/quality.h"
@@ -24,9 +25,12 @@ inline FitRun runFitJob(const std::string& templateInput, const std::string& tar
   FitRun run{prepareFit(request), {}, {}};
   SilentProgress progress;
   run.outcome = runFit(run.prepared.problem, request.options, backend, progress);
+  moveOntoData(run.prepared, run.outcome.positions);
   QualityOptions quality;
   quality.samples = 20000;
-  run.quality = evaluateQuality(run.outcome.positions, run.prepared.problem.triangles, *run.prepared.target, quality);
+  const std::optional<DataReference> data = run.prepared.dataReference();
+  run.quality = evaluateQuality(run.outcome.positions, run.prepared.problem.triangles, *run.prepared.target, quality, {},
+                                data ? &*data : nullptr);
   return run;
 }
 
