@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "io/atomic_file.h"
 #include "io/gltf/gltf_io.h"
+#include "io/input/read_error.h"
 #include "io/obj_io.h"
 #include "io/off_io.h"
 #include "io/ply_io.h"
@@ -22,8 +23,8 @@ MeshFormat formatFromPath(const std::filesystem::path& path) {
   if (extension == ".ply") return MeshFormat::Ply;
   if (extension == ".off") return MeshFormat::Off;
   if (extension == ".stl") return MeshFormat::Stl;
-  throw InputError(path.string() + ": unknown mesh format '" + extension +
-                   "' (expected .gltf .glb .obj .ply .off or .stl)");
+  throw InputError(displayPath(path) + ": unknown mesh format " + sdm::quoted(extension) +
+                   " (expected .gltf .glb .obj .ply .off or .stl)");
 }
 
 bool canWrite(MeshFormat format) { return format != MeshFormat::Stl; }
@@ -31,9 +32,9 @@ bool canWrite(MeshFormat format) { return format != MeshFormat::Stl; }
 Mesh readMesh(const std::filesystem::path& path) {
   const MeshFormat format = formatFromPath(path);
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw InputError(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, error)) throw InputError(path.string() + ": is a folder, not a mesh file");
-  if (std::filesystem::file_size(path, error) == 0) throw InputError(path.string() + ": empty file");
+  if (!std::filesystem::exists(path, error)) throwReadError(path, "no such file");
+  if (std::filesystem::is_directory(path, error)) throwReadError(path, "is a folder, not a mesh file");
+  if (std::filesystem::file_size(path, error) == 0) throwReadError(path, "empty file");
   switch (format) {
     case MeshFormat::Gltf:
     case MeshFormat::Glb: return readGltf(path);
@@ -42,12 +43,14 @@ Mesh readMesh(const std::filesystem::path& path) {
     case MeshFormat::Off: return readOff(path);
     case MeshFormat::Stl: return readStl(path);
   }
-  throw InputError(path.string() + ": unsupported format");
+  throwReadError(path, "unsupported format");
 }
 
 void writeMesh(const Mesh& mesh, const std::filesystem::path& path) {
   const MeshFormat format = formatFromPath(path);
-  if (!canWrite(format)) throw InputError(path.string() + ": sdm reads STL but does not write it; use .glb, .gltf, .obj, .ply or .off");
+  if (!canWrite(format))
+    throw InputError(displayPath(path) +
+                     ": sdm reads STL but does not write it; use .glb, .gltf, .obj, .ply or .off");
   AtomicOutputFile file(path);
   switch (format) {
     case MeshFormat::Gltf: writeGltf(mesh, file.stream(), false); break;

@@ -7,11 +7,11 @@
 #include <optional>
 
 #include "io/color_space.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
 #include "io/obj_document.h"
 #include "io/output_buffer.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {

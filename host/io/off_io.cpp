@@ -4,11 +4,11 @@
 #include <memory>
 
 #include "io/color_space.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
 #include "io/off_document.h"
 #include "io/output_buffer.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {

@@ -2,8 +2,8 @@
 
 #include <vector>
 
+#include "io/input/read_error.h"
 #include "io/number_text.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {

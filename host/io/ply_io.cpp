@@ -8,12 +8,12 @@
 
 #include "io/byte_order.h"
 #include "io/color_space.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
 #include "io/ply_document.h"
 #include "io/ply_header.h"
 #include "io/polygon_list.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {

@@ -4,9 +4,10 @@
 #include <limits>
 
 #include "io/byte_order.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
-#include "io/read_error.h"
+#include "io/polygon_list.h"
 #include "io/text_scanner.h"
 #include "mesh/weld.h"
 

@@ -1,11 +1,33 @@
-#include "io/read_error.h"
+#include "io/input/read_error.h"
 
 #include "core/errors.h"
 
 namespace sdm {
 
+std::string displayPath(const std::filesystem::path& file) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string text;
+  for (const char c : file.native()) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      text += c;
+    } else if (c == '\n') {
+      text += "\\n";
+    } else if (c == '\r') {
+      text += "\\r";
+    } else if (c == '\t') {
+      text += "\\t";
+    } else {
+      text += "\\x";
+      text += kHex[u >> 4];
+      text += kHex[u & 0xf];
+    }
+  }
+  return text;
+}
+
 void throwReadError(const std::filesystem::path& file, std::string_view what, std::string_view where) {
-  std::string message = file.string();
+  std::string message = displayPath(file);
   message += ": ";
   message += what;
   if (!where.empty()) {

@@ -7,7 +7,12 @@
 
 namespace sdm {
 
-/// Throws InputError("file: what (where)"), or "file: what" when `where` is empty.
+/// A file name as it may appear in a one-line message: control characters (a newline, a tab,
+/// an escape) are written as \n, \t or \xNN; every other byte, UTF-8 included, is kept.
+std::string displayPath(const std::filesystem::path& file);
+
+/// Throws InputError("file: what (where)"), or "file: what" when `where` is empty; the file name
+/// as displayPath shows it.
 [[noreturn]] void throwReadError(const std::filesystem::path& file, std::string_view what,
                                  std::string_view where = {});
 
