@@ -347,6 +347,9 @@ void writeGeneric(const Mesh& mesh, OutputBuffer& buffer) {
 Mesh readObj(const std::filesystem::path& path) {
   auto document = std::make_shared<ObjDocument>();
   document->text = readFileBytes(path);
+  // The document keeps the text without a byte-order mark: every offset into it refers to the
+  // text the reader parsed, and the file is written back without one.
+  document->text.erase(0, document->text.size() - withoutUtf8Bom(document->text).size());
   return ObjReader(path, std::move(document)).read();
 }
 

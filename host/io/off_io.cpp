@@ -381,7 +381,7 @@ void writeGeneric(const Mesh& mesh, OutputBuffer& buffer) {
 
 Mesh readOff(const std::filesystem::path& path) {
   const std::string bytes = readFileBytes(path);
-  return OffReader(path, bytes).read();
+  return OffReader(path, withoutUtf8Bom(bytes)).read();
 }
 
 void writeOff(const Mesh& mesh, std::ostream& out) {

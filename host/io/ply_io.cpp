@@ -285,7 +285,8 @@ void readVertexAttributes(const std::filesystem::path& path, const PlyElement& v
 }  // namespace
 
 Mesh readPly(const std::filesystem::path& path) {
-  const std::string bytes = readFileBytes(path);
+  const std::string file = readFileBytes(path);
+  const std::string_view bytes = withoutUtf8Bom(file);
   auto document = std::make_shared<PlyDocument>();
   const PlyBodyStart start = parsePlyHeader(path, bytes, *document);
 

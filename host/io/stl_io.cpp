@@ -23,12 +23,13 @@ std::uint64_t declaredTriangles(std::string_view bytes) {
 }
 
 // Binary files often start with "solid" too, so the size decides first: a file of exactly
-// 84 + 50 n bytes is binary. Otherwise "solid" followed by text means ASCII.
+// 84 + 50 n bytes is binary. Otherwise "solid" followed by text (after a byte-order mark, if
+// any) means ASCII.
 bool isAscii(std::string_view bytes) {
   if (bytes.size() >= kBinaryPreamble &&
       bytes.size() == kBinaryPreamble + kBinaryTriangleBytes * declaredTriangles(bytes))
     return false;
-  const std::string_view start = trimWhitespace(bytes.substr(0, 512));
+  const std::string_view start = trimWhitespace(withoutUtf8Bom(bytes).substr(0, 512));
   if (!start.starts_with("solid")) return false;
   return std::none_of(start.begin(), start.end(), [](char c) {
     const unsigned char u = static_cast<unsigned char>(c);
@@ -154,7 +155,7 @@ class AsciiStlReader {
 Mesh readStl(const std::filesystem::path& path) {
   const std::string bytes = readFileBytes(path);
   const std::vector<glm::vec3> corners =
-      isAscii(bytes) ? AsciiStlReader(path, bytes).read() : readBinaryCorners(path, bytes);
+      isAscii(bytes) ? AsciiStlReader(path, withoutUtf8Bom(bytes)).read() : readBinaryCorners(path, bytes);
   if (corners.size() > std::numeric_limits<std::uint32_t>::max())
     throwReadError(
         path, "file has " + std::to_string(corners.size() / 3) + " triangles; sdm reads at most 1431655765");
