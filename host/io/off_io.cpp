@@ -145,13 +145,14 @@ class OffReader {
   }
 
   void readVertices() {
-    // Counts may lie; the bytes cannot: a vertex line takes at least 6 bytes ("0 0 0\n").
-    const std::size_t plausible = plausibleCount(vertexCount_, bytesLeft(), 6);
-    positions_.reserve(plausible);
     const std::size_t coordinates = layout_.homogeneous ? 4 : 3;
     const std::size_t base = coordinates + (layout_.normals ? 3 : 0);
     const std::size_t texcoordNumbers = layout_.texcoords ? 2 : 0;
     const std::size_t minimum = base + texcoordNumbers + (layout_.colors ? 1 : 0);
+    // Counts may lie; the bytes cannot: each number of a vertex line takes at least 2 bytes
+    // ("0 0 0\n" is 6).
+    const std::size_t plausible = plausibleCount(vertexCount_, bytesLeft(), 2 * minimum);
+    positions_.reserve(plausible);
     if (layout_.normals) normals_.reserve(plausible);
 
     for (std::size_t v = 0; v < vertexCount_; ++v) {

@@ -80,6 +80,7 @@ class AsciiBody {
 
   // Tokens are read one at a time, so a long list cannot make the reader allocate ahead.
   bool canHold(double, PlyType) const { return true; }
+  std::size_t bytesLeft() const { return tokens_.bytesLeft(); }
   [[noreturn]] void endsEarly(const PlyElement& element, std::uint64_t i) const {
     throwReadError(path_, endsIn(element, i), lineRef(tokens_.lineNumber()));
   }
@@ -127,8 +128,9 @@ class BinaryBody {
   }
 
   bool canHold(double items, PlyType type) const {
-    return items * static_cast<double>(plyTypeSize(type)) <= static_cast<double>(bytes_.size() - position_);
+    return items * static_cast<double>(plyTypeSize(type)) <= static_cast<double>(bytesLeft());
   }
+  std::size_t bytesLeft() const { return bytes_.size() - position_; }
   [[noreturn]] void endsEarly(const PlyElement& element, std::uint64_t i) const {
     throwReadError(path_, endsIn(element, i));
   }
@@ -173,22 +175,25 @@ void checkFace(const PlyProperty& list, std::uint64_t f, const FaceIndexList& fa
 }
 
 template <typename Body>
-void readBody(PlyDocument& document, Body& body, std::size_t bodyBytes, const FaceIndexList& faces) {
+void readBody(PlyDocument& document, Body& body, const FaceIndexList& faces) {
   const bool ascii = document.encoding == PlyEncoding::Ascii;
+  std::vector<std::uint32_t> corners, scratch;  // a face's, for checkFace
   for (std::size_t e = 0; e < document.elements.size(); ++e) {
     PlyElement& element = document.elements[e];
     if (element.properties.empty()) continue;  // nothing to read, however large the count
 
-    // The header's count may lie; reserve only what the body's bytes could hold.
+    // The header's count may lie: reserve one value per instance (or one list offset) only for
+    // as many instances as the bytes left could hold (an instance takes at least 2 bytes per
+    // property in ASCII, its scalars' and list counts' sizes in binary). A list's items reserve
+    // nothing: their number is known only as they are read.
     std::size_t minimumBytes = 0;
     for (const PlyProperty& property : element.properties)
       minimumBytes += ascii ? 2 : plyTypeSize(property.isList() ? *property.listCountType : property.type);
-    const std::size_t plausible = plausibleCount(element.count, bodyBytes, minimumBytes);
+    const std::size_t plausible = plausibleCount(element.count, body.bytesLeft(), minimumBytes);
     for (PlyProperty& property : element.properties) {
       if (property.isList()) {
         property.listOffsets.reserve(plausible + 1);
         property.listOffsets.push_back(0);
-        property.values.reserve(plausible * 3);
       } else {
         property.values.reserve(plausible);
       }
@@ -309,13 +314,13 @@ Mesh readPly(const std::filesystem::path& path) {
     }
   }
 
-  const std::string_view body = std::string_view(bytes).substr(start.offset);
+  const std::string_view body = bytes.substr(start.offset);
   if (document->encoding == PlyEncoding::Ascii) {
     AsciiBody reader(path, body, start.firstLine);
-    readBody(*document, reader, body.size(), faces);
+    readBody(*document, reader, faces);
   } else {
     BinaryBody reader(path, body, document->encoding == PlyEncoding::BinaryBigEndian);
-    readBody(*document, reader, body.size(), faces);
+    readBody(*document, reader, faces);
   }
 
   Mesh mesh;

@@ -39,6 +39,8 @@ class TokenScanner {
   void skipRestOfLine();
   /// Line of the last token returned; at the end of the text, the last line.
   std::size_t lineNumber() const { return lineNumber_; }
+  /// Bytes after the last token returned.
+  std::size_t bytesLeft() const { return text_.size() - position_; }
 
  private:
   std::string_view text_;

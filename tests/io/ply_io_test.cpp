@@ -293,3 +293,28 @@ TEST_CASE("PLY: headers declaring 2^31 vertices in a few bytes are refused at on
                        "property list uint int vertex_indices\nend_header\n\xff\xff\xff\x7f");
   CHECK_THAT(inputErrorOf([&] { readPly(list); }), Catch::EndsWith("file ends in face 0 of 1"));
 }
+
+TEST_CASE("PLY: memory follows what the body holds, not what a list might hold", "[io][ply]") {
+  // 100,000 empty lists in 100,000 bytes: a valid file. Each instance gets one list offset; no
+  // room is set aside for items that never come (3 per list would be 2.4 MB of doubles).
+  constexpr std::size_t n = 100000;
+  std::string bytes =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "element group " +
+      std::to_string(n) + "\nproperty list uchar int members\nend_header\n";
+  const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  bytes.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const std::uint8_t face[13] = {3, 0, 0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0};
+  bytes.append(reinterpret_cast<const char*>(face), sizeof face);
+  bytes.append(n, '\0');
+  const auto dir = scratchDir("ply-memory");
+  const Mesh mesh = readPly(writeScratchFile(dir, "groups.ply", bytes));
+  CHECK(mesh.faceCount() == 1);
+  const auto& document = dynamic_cast<const PlyDocument&>(*mesh.source);
+  const PlyProperty& members = document.find("group")->properties[0];
+  CHECK(members.listOffsets.size() == n + 1);
+  CHECK(members.listOffsets.capacity() == n + 1);
+  CHECK(members.values.empty());
+  CHECK(members.values.capacity() == 0);
+}
