@@ -170,8 +170,12 @@ class ObjReader {
         document_->normalUses.emplace_back(n, vertex);
       }
     }
+    if (const auto vertex = revisitedVertex(corners_, scratch_))
+      fail("face " + std::to_string(document_->polygons.size()) + " comes back to vertex " +
+           std::to_string(std::uint64_t{*vertex} + 1) +
+           " after leaving it; a polygon's corners must be distinct");
     document_->polygons.add(corners_);
-    appendFanTriangles(corners_, triangles_);
+    appendPolygonTriangles(corners_, triangles_);
   }
 
   Mesh finish() {
@@ -204,7 +208,7 @@ class ObjReader {
   std::string_view text_;
   LineScanner lines_;
   std::vector<std::string_view> tokens_;
-  std::vector<std::uint32_t> corners_;
+  std::vector<std::uint32_t> corners_, scratch_;
 
   std::vector<glm::vec3> positions_, normals_;
   std::vector<glm::vec2> texcoords_;
@@ -357,7 +361,7 @@ void writeObj(const Mesh& mesh, std::ostream& out) {
   OutputBuffer buffer(out);
   const auto* document = dynamic_cast<const ObjDocument*>(mesh.source.get());
   if (document != nullptr && document->positionLines.size() == mesh.vertexCount() &&
-      isFanTriangulationOf(mesh.triangles, document->polygons))
+      isTriangulationOf(mesh.triangles, document->polygons))
     writeFromDocument(mesh, *document, buffer);
   else
     writeGeneric(mesh, buffer);

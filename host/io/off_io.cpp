@@ -208,7 +208,7 @@ class OffReader {
     triangles_.reserve(plausible);
     polygons_.offsets.reserve(plausible + 1);
     polygons_.indices.reserve(plausible * 3);
-    std::vector<std::uint32_t> corners;
+    std::vector<std::uint32_t> corners, scratch;
     for (std::size_t f = 0; f < faceCount_; ++f) {
       if (!nextSignificantLine())
         fail("header declares " + std::to_string(faceCount_) + " faces but the file ends after " +
@@ -229,8 +229,11 @@ class OffReader {
                std::to_string(vertexCount_) + " vertices");
         corners.push_back(static_cast<std::uint32_t>(index));
       }
+      if (const auto vertex = revisitedVertex(corners, scratch))
+        fail(face() + " comes back to vertex " + std::to_string(*vertex) +
+             " after leaving it; a polygon's corners must be distinct");
       polygons_.add(corners);
-      appendFanTriangles(corners, triangles_);
+      appendPolygonTriangles(corners, triangles_);
       keepExtra(faceExtras_, f,
                 tokens_.size() > size + 1 ? spanOfTokens(tokens_[size + 1], tokens_.back()) : "");
     }
@@ -389,7 +392,7 @@ void writeOff(const Mesh& mesh, std::ostream& out) {
   OutputBuffer buffer(out);
   const auto* document = dynamic_cast<const OffDocument*>(mesh.source.get());
   if (document != nullptr && document->vertexCount == mesh.vertexCount() &&
-      isFanTriangulationOf(mesh.triangles, document->polygons))
+      isTriangulationOf(mesh.triangles, document->polygons))
     writeFromDocument(mesh, *document, buffer);
   else
     writeGeneric(mesh, buffer);

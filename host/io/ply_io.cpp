@@ -156,7 +156,8 @@ struct FaceIndexList {
 
 template <typename Body>
 void checkFace(const PlyProperty& list, std::uint64_t f, const FaceIndexList& faces,
-               const PlyElement& element, const Body& body) {
+               const PlyElement& element, const Body& body, std::vector<std::uint32_t>& corners,
+               std::vector<std::uint32_t>& scratch) {
   const std::size_t begin = list.listOffsets[f], end = list.listOffsets[f + 1];
   auto face = [f] { return "face " + std::to_string(f); };  // only built for a message
   if (end - begin < 3)
@@ -172,6 +173,12 @@ void checkFace(const PlyProperty& list, std::uint64_t f, const FaceIndexList& fa
                 element, f);
     }
   }
+  corners.clear();
+  for (std::size_t c = begin; c < end; ++c) corners.push_back(static_cast<std::uint32_t>(list.values[c]));
+  if (const auto vertex = revisitedVertex(corners, scratch))
+    body.fail(face() + " comes back to vertex " + std::to_string(*vertex) +
+                  " after leaving it; a polygon's corners must be distinct",
+              element, f);
 }
 
 template <typename Body>
@@ -212,7 +219,8 @@ void readBody(PlyDocument& document, Body& body, const FaceIndexList& faces) {
           property.values.push_back(body.read(property.type, element, i));
         property.listOffsets.push_back(property.values.size());
       }
-      if (e == faces.element) checkFace(element.properties[faces.property], i, faces, element, body);
+      if (e == faces.element)
+        checkFace(element.properties[faces.property], i, faces, element, body, corners, scratch);
     }
   }
 }
@@ -333,7 +341,7 @@ Mesh readPly(const std::filesystem::path& path) {
       polygon.clear();
       for (std::size_t c = list.listOffsets[f]; c < list.listOffsets[f + 1]; ++c)
         polygon.push_back(static_cast<std::uint32_t>(list.values[c]));  // checked while read
-      appendFanTriangles(polygon, mesh.triangles);
+      appendPolygonTriangles(polygon, mesh.triangles);
     }
   }
   mesh.source = std::move(document);

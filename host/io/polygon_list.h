@@ -1,9 +1,10 @@
 #pragma once
 // The polygons of a file as written, before triangulation. Kept in source documents so that a
 // writer can give back quads and n-gons, in their order and with their corner order, as long as
-// the mesh's triangles are still their fan triangulation.
+// the mesh's triangles are still their triangulation.
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,12 +21,27 @@ struct PolygonList {
   void add(std::span<const std::uint32_t> corners);
 };
 
-/// Appends the fan (c0, ci, ci+1) of every polygon: the triangulation every reader uses.
-void appendFanTriangles(std::span<const std::uint32_t> polygon, std::vector<glm::uvec3>& triangles);
-void appendFanTriangles(const PolygonList& polygons, std::vector<glm::uvec3>& triangles);
+/// Appends the triangulation every reader uses: n - 2 triangles, in corner order. Triangles and
+/// quads get the fan (c0 c1 c2), (c0 c2 c3). Larger polygons are split in halves recursively
+/// (triangle (ca, cm, cb) with cm halfway between ca and cb, then each side), so that a convex
+/// polygon of n corners becomes triangles of depth log2 n instead of a fan of slivers that all
+/// span it: drawing a fan costs n times the polygon's area, these cost about log2 n times.
+/// Linear in n.
+void appendPolygonTriangles(std::span<const std::uint32_t> polygon, std::vector<glm::uvec3>& triangles);
+void appendPolygonTriangles(const PolygonList& polygons, std::vector<glm::uvec3>& triangles);
 
-/// True when `triangles` is exactly the fan triangulation of `polygons` (same order), i.e. the
+/// The first vertex (in sorted order) that a polygon of 4 or more corners comes back to after
+/// leaving it, or nothing. Such a polygon winds over itself: any triangulation of it overlaps
+/// (30,000 corners over 3 vertices give 10,000 copies of one triangle as a fan, 21,000 halved),
+/// so readers refuse it. A corner repeated next to itself ("4 a b c c", a triangle written as a
+/// quad) is only a zero-length edge and is not counted; neither are triangles, whose repeats
+/// validation reports as degenerate faces. `scratch` is working memory, so that readers allocate
+/// once. O(n log n).
+std::optional<std::uint32_t> revisitedVertex(std::span<const std::uint32_t> polygon,
+                                             std::vector<std::uint32_t>& scratch);
+
+/// True when `triangles` is exactly appendPolygonTriangles of `polygons` (same order), i.e. the
 /// mesh still has the file's faces and a writer may give the polygons back.
-bool isFanTriangulationOf(std::span<const glm::uvec3> triangles, const PolygonList& polygons);
+bool isTriangulationOf(std::span<const glm::uvec3> triangles, const PolygonList& polygons);
 
 }  // namespace sdm

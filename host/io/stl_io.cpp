@@ -135,8 +135,16 @@ class AsciiStlReader {
     }
     if (polygon_.size() < 3)
       failInFacet("a facet has " + std::to_string(polygon_.size()) + " vertices; it needs at least 3");
-    for (std::size_t i = 1; i + 1 < polygon_.size(); ++i)  // a fan, for exporters that write polygons
-      corners_.insert(corners_.end(), {polygon_[0], polygon_[i], polygon_[i + 1]});
+    // Exporters that write polygons: triangulated as every reader triangulates a polygon, and
+    // refused as every reader refuses one that comes back to a corner (by position here).
+    if (polygon_.size() > 3 && revisitedVertex(weldByPosition(polygon_).toWelded, scratch_))
+      failInFacet("the facet comes back to a corner after leaving it; a polygon's corners must be distinct");
+    cornerIndices_.resize(polygon_.size());
+    for (std::uint32_t i = 0; i < cornerIndices_.size(); ++i) cornerIndices_[i] = i;
+    facetTriangles_.clear();
+    appendPolygonTriangles(cornerIndices_, facetTriangles_);
+    for (const glm::uvec3& t : facetTriangles_)
+      corners_.insert(corners_.end(), {polygon_[t.x], polygon_[t.y], polygon_[t.z]});
     expect("endfacet");
     inFacet_ = false;
     ++facets_;
@@ -145,6 +153,8 @@ class AsciiStlReader {
   const std::filesystem::path& path_;
   TokenScanner tokens_;
   std::vector<glm::vec3> corners_, polygon_;
+  std::vector<std::uint32_t> cornerIndices_, scratch_;
+  std::vector<glm::uvec3> facetTriangles_;
   std::size_t facets_ = 0;
   bool inFacet_ = false;
   bool solidSeen_ = false;
