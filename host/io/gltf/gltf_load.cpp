@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <limits>
 #include <new>
 #include <system_error>
@@ -11,23 +10,20 @@
 #include "io/gltf/glb_container.h"
 #include "io/gltf/gltf_message.h"
 #include "io/gltf/gltf_preflight.h"
+#include "io/gltf/gltf_uri.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 
 namespace sdm::gltf {
 namespace {
 
-std::vector<std::uint8_t> readBytes(const std::filesystem::path& path, const std::string& label) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) throw InputError(label + ": no such file");
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) throw InputError(label + ": cannot read: " + error.message());
+/// The file's bytes (regular files only, see readFileBytes), no larger than tinygltf can take.
+std::string readBytes(const std::filesystem::path& path, const std::string& label) {
+  std::string bytes = readFileBytes(path);
   // tinygltf takes sizes as unsigned int.
-  if (size >= std::numeric_limits<unsigned int>::max())
-    throw InputError(label + ": " + std::to_string(size) +
+  if (bytes.size() >= std::numeric_limits<unsigned int>::max())
+    throw InputError(label + ": " + std::to_string(bytes.size()) +
                      " bytes; glTF files of 4 GiB or more are not supported");
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  std::ifstream in(path, std::ios::binary);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
-    throw InputError(label + ": cannot read the file");
   return bytes;
 }
 
@@ -49,24 +45,39 @@ bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::stri
 }
 
 // File-system callbacks: tinygltf looks for an external file beside the asset and then in the
-// current folder; only the first is what the asset means, so the second is never reported found.
+// current folder; only a file inside the asset's folder is what the asset means (gltf_uri.h), so
+// nothing else is ever reported found or read. The preflight has already refused a uri that leads
+// out; these keep tinygltf to the same rule whatever it asks for.
 struct AssetFolder {
   std::string path;
+  std::filesystem::path canonical;
 };
 
-bool existsBesideAsset(const std::string& path, void* folder) {
-  const std::string& prefix = static_cast<const AssetFolder*>(folder)->path;
-  if (path.compare(0, prefix.size(), prefix) != 0) return false;
+bool existsInsideAsset(const std::string& path, void* user) {
+  const auto& folder = *static_cast<const AssetFolder*>(user);
   std::error_code error;
-  return std::filesystem::is_regular_file(path, error);
+  return isInsideAssetFolder(folder.path, folder.canonical, path) &&
+         std::filesystem::is_regular_file(path, error);
 }
 
 std::string noExpansion(const std::string& path, void*) {
   return path;
 }
 
-bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+bool readInsideAsset(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  const auto& folder = *static_cast<const AssetFolder*>(user);
+  if (!isInsideAssetFolder(folder.path, folder.canonical, path)) {
+    if (err != nullptr) *err = "not inside the asset's folder";
+    return false;
+  }
+  try {
+    const std::string bytes = readFileBytes(path);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const InputError& error) {
+    if (err != nullptr) *err = error.what();
+    return false;
+  }
 }
 
 bool neverWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
@@ -97,9 +108,10 @@ void requireAllPrimitivesParsed(const GltfDocument& document) {
 }  // namespace
 
 std::shared_ptr<GltfDocument> loadGltfDocument(const std::filesystem::path& path) {
-  const std::string label = path.string();
-  const std::vector<std::uint8_t> bytes = readBytes(path, label);
-  if (bytes.empty()) throw InputError(label + ": empty file");
+  const std::string label = displayPath(path);
+  const std::string file = readBytes(path, label);
+  if (file.empty()) throw InputError(label + ": empty file");
+  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(file.data()), file.size());
 
   auto document = std::make_shared<GltfDocument>();
   document->label = label;
@@ -112,19 +124,22 @@ std::shared_ptr<GltfDocument> loadGltfDocument(const std::filesystem::path& path
     document->sourceFormat = MeshFormat::Glb;
   } else {
     if (hasGlbExtension(path)) throw InputError(label + ": not a GLB file (no 'glTF' magic at the start)");
-    jsonText = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    jsonText = withoutUtf8Bom(file);
     document->sourceFormat = MeshFormat::Gltf;
   }
 
   std::error_code error;
-  AssetFolder folder{std::filesystem::absolute(path, error).parent_path().string()};
+  AssetFolder folder;
+  folder.path = std::filesystem::absolute(path, error).parent_path().string();
+  folder.canonical = std::filesystem::weakly_canonical(folder.path, error);
   document->json = parseGltfJson(jsonText, label);
   checkRequiredExtensions(document->json, label);
   checkBuffers(document->json, folder.path, glb, chunks.bin.size(), label);
+  checkImageUris(document->json, folder.path, label);
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&keepEncodedImage, nullptr);
-  loader.SetFsCallbacks({&existsBesideAsset, &noExpansion, &readWholeFile, &neverWrite, &folder});
+  loader.SetFsCallbacks({&existsInsideAsset, &noExpansion, &readInsideAsset, &neverWrite, &folder});
   std::string err, warn;
   bool loaded = false;
   try {

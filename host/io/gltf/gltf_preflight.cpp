@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "io/gltf/gltf_message.h"
+#include "io/gltf/gltf_uri.h"
 
 namespace sdm::gltf {
 namespace {
@@ -118,11 +119,14 @@ void checkBuffer(const Json& buffer, std::size_t index, const std::filesystem::p
                        " bytes but its byteLength says " + std::to_string(byteLength));
     return;
   }
-  const auto file = folder / decodeUri(uri);
+  const auto file = resolveAssetUri(folder, uri, where, label);
   std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error))
+  const auto status = std::filesystem::status(file, error);
+  if (!std::filesystem::exists(status))
     throw InputError(label + ": " + where + " '" + printable(uri) + "' not found (looked for " +
                      printable(file.string(), 200) + ")");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(label + ": " + where + " '" + printable(uri) + "' is not a regular file");
   const std::uint64_t size = std::filesystem::file_size(file, error);
   if (error)
     throw InputError(label + ": " + where + " '" + printable(uri) + "' cannot be read: " + error.message());
@@ -132,28 +136,6 @@ void checkBuffer(const Json& buffer, std::size_t index, const std::filesystem::p
 }
 
 }  // namespace
-
-std::string decodeUri(const std::string& uri) {
-  // Mirrors tinygltf's dlib::urldecode ('+' is a space, %XX a byte) so we look where it will look.
-  const auto hex = [](char c) -> int {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return 0;
-  };
-  std::string decoded;
-  for (std::size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '+') {
-      decoded += ' ';
-    } else if (uri[i] == '%' && i + 2 < uri.size()) {
-      decoded += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2]));
-      i += 2;
-    } else {
-      decoded += uri[i];
-    }
-  }
-  return decoded;
-}
 
 Json parseGltfJson(std::string_view text, const std::string& label) {
   checkNesting(text, label);
@@ -196,6 +178,20 @@ void checkRequiredExtensions(const Json& document, const std::string& label) {
       advice = "export the asset without mesh compression";
     throw InputError(label + ": the asset requires extension " + printable(name) +
                      ", which sdm cannot decode (" + advice + ")");
+  }
+}
+
+void checkImageUris(const Json& document, const std::filesystem::path& folder, const std::string& label) {
+  const auto images = document.find("images");
+  if (images == document.end() || !images->is_array()) return;
+  for (std::size_t i = 0; i < images->size(); ++i) {
+    const Json& image = (*images)[i];
+    if (!image.is_object()) continue;
+    const auto uri = image.find("uri");
+    if (uri == image.end() || !uri->is_string()) continue;
+    const std::string text = uri->get<std::string>();
+    if (text.rfind("data:", 0) == 0) continue;  // decoded by tinygltf, or kept as written
+    resolveAssetUri(folder, text, "image " + std::to_string(i), label);
   }
 }
 

@@ -20,13 +20,16 @@ nlohmann::ordered_json parseGltfJson(std::string_view text, const std::string& l
 /// concern materials, textures or lights are fine: they are written back as they are.
 void checkRequiredExtensions(const nlohmann::ordered_json& document, const std::string& label);
 
-/// Checks that every buffer's data exists and has its declared byteLength (external files beside
-/// the asset in `folder`, data URIs, the GLB BIN chunk of `binSize` bytes), and that every
-/// bufferView lies inside its buffer.
+/// Checks that every buffer's data exists and has its declared byteLength (external files inside
+/// the asset's `folder`, data URIs, the GLB BIN chunk of `binSize` bytes), and that every
+/// bufferView lies inside its buffer. A uri that leads out of the folder is refused.
 void checkBuffers(const nlohmann::ordered_json& document, const std::filesystem::path& folder, bool isGlb,
                   std::size_t binSize, const std::string& label);
 
-/// A URI with %XX escapes decoded, the way tinygltf decodes the URIs it opens.
-std::string decodeUri(const std::string& uri);
+/// Refuses every image whose uri names a file outside the asset's `folder` (see gltf_uri.h).
+/// Whether an image file inside it exists is not checked: tinygltf keeps the uri of an image it
+/// cannot read, and the writer gives it back.
+void checkImageUris(const nlohmann::ordered_json& document, const std::filesystem::path& folder,
+                    const std::string& label);
 
 }  // namespace sdm::gltf
