@@ -18,12 +18,17 @@ namespace sdm::gltf {
 namespace {
 
 // Limits that keep a small hostile file from making sdm allocate gigabytes. Many primitives or
-// nodes may share one accessor, so the vertex total is not bounded by the file size; and every
-// TEXCOORD_n / COLOR_n set spans all vertices. Sets beyond the limit stay in the document (and
-// are written back) but are not loaded. Real assets use one or two sets.
+// nodes may share one accessor, and an accessor without a bufferView is zeros that take no bytes,
+// so the vertex total is not bounded by the file size; and every attribute set spans all
+// vertices. Sets beyond these limits stay in the document (and are written back) but are not
+// loaded. Real assets use one or two sets of each kind.
 constexpr std::size_t kMaxTotalVertices = std::size_t(1) << 25;   // 33.5 million
 constexpr std::size_t kMaxTotalTriangles = std::size_t(1) << 26;  // 67 million
-constexpr int kMaxAttributeSets = 8;
+constexpr int kMaxAttributeSets = 8;                              // TEXCOORD_0..7, COLOR_0..7
+constexpr std::size_t kMaxScalarAttributes = 8;                   // custom "_NAME" scalars loaded
+// Floats the loaded attributes may hold in all (1 GiB): kMaxTotalVertices vertices with a
+// position, a normal and one UV set.
+constexpr std::size_t kMaxLoadedValues = std::size_t(1) << 28;
 
 /// n for "PREFIX_n" (decimal, no sign, no leading zeros), or nothing.
 std::optional<int> setIndex(const std::string& name, const std::string& prefix) {
@@ -76,6 +81,44 @@ std::vector<glm::uvec3> triangulate(const std::vector<std::uint32_t>& indices, i
   return triangles;
 }
 
+/// Whether an attribute is an application-specific scalar that the mesh can carry ("_ERROR").
+bool isCustomScalar(const tinygltf::Model& model, const std::string& name, int accessor) {
+  return name.size() > 1 && name[0] == '_' && accessor >= 0 &&
+         std::size_t(accessor) < model.accessors.size() &&
+         model.accessors[std::size_t(accessor)].type == TINYGLTF_TYPE_SCALAR;
+}
+
+/// Which attribute sets the mesh gets, decided over all draws before anything is read: every set
+/// spans every vertex (a primitive without it gets neutral values), so its cost is the scene's
+/// vertex total.
+struct AttributePlan {
+  bool normals = false;
+  std::size_t texcoordSets = 0, colorSets = 0;
+  std::vector<std::string> scalars;  // the first kMaxScalarAttributes names, in draw order
+
+  bool loadsScalar(const std::string& name) const {
+    return std::find(scalars.begin(), scalars.end(), name) != scalars.end();
+  }
+  std::size_t valuesPerVertex() const {
+    return 3 + (normals ? 3 : 0) + 2 * texcoordSets + 4 * colorSets + scalars.size();
+  }
+
+  void add(const tinygltf::Model& model, const tinygltf::Primitive& primitive) {
+    for (const auto& [name, accessor] : primitive.attributes) {
+      if (name == "NORMAL") {
+        normals = true;
+      } else if (const auto set = setIndex(name, "TEXCOORD_")) {
+        texcoordSets = std::max(texcoordSets, std::size_t(*set) + 1);
+      } else if (const auto colorSet = setIndex(name, "COLOR_")) {
+        colorSets = std::max(colorSets, std::size_t(*colorSet) + 1);
+      } else if (isCustomScalar(model, name, accessor) && !loadsScalar(name) &&
+                 scalars.size() < kMaxScalarAttributes) {
+        scalars.push_back(name);
+      }
+    }
+  }
+};
+
 bool isTriangleMode(int mode) {
   return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
          mode == TINYGLTF_MODE_TRIANGLE_FAN;
@@ -83,7 +126,8 @@ bool isTriangleMode(int mode) {
 
 class MeshAssembler {
  public:
-  MeshAssembler(const tinygltf::Model& model, const std::string& label) : model_(model), label_(label) {}
+  MeshAssembler(const tinygltf::Model& model, const AttributePlan& plan, const std::string& label)
+      : model_(model), plan_(plan), label_(label) {}
 
   void add(int node, int meshIndex, int primitiveIndex, const glm::dmat4& world,
            std::vector<GltfPrimitiveInstance>& instances);
@@ -96,6 +140,7 @@ class MeshAssembler {
   void padSets(std::size_t total);
 
   const tinygltf::Model& model_;
+  const AttributePlan& plan_;
   const std::string& label_;
   Mesh mesh_;
   std::vector<std::size_t> instancesWithoutNormals_;
@@ -216,8 +261,7 @@ void MeshAssembler::add(int node, int meshIndex, int primitiveIndex, const glm::
         const float* rgba = &color.values[c * v];
         target.emplace_back(rgba[0], rgba[1], rgba[2], c == 4 ? rgba[3] : 1.0f);
       }
-    } else if (name.size() > 1 && name[0] == '_' && model_.accessors.size() > std::size_t(accessor) &&
-               accessor >= 0 && model_.accessors[std::size_t(accessor)].type == TINYGLTF_TYPE_SCALAR) {
+    } else if (isCustomScalar(model_, name, accessor) && plan_.loadsScalar(name)) {
       // Application-specific scalars (sdm writes "_ERROR"): loaded so that they survive a
       // conversion to another format and show up in `sdm info`.
       const AccessorValues values = attribute(accessor, attributeWhere, vertexCount, {1});
@@ -230,7 +274,8 @@ void MeshAssembler::add(int node, int meshIndex, int primitiveIndex, const glm::
       it->values.resize(first, 0.0f);
       it->values.insert(it->values.end(), values.values.begin(), values.values.end());
     }
-    // TANGENT, JOINTS_n, WEIGHTS_n and other attributes stay in the document only.
+    // TANGENT, JOINTS_n, WEIGHTS_n, sets past the limits and other attributes stay in the
+    // document only.
   }
   padSets(first + vertexCount);
   if (hasNormals)
@@ -251,22 +296,27 @@ Mesh MeshAssembler::finish(const std::vector<GltfPrimitiveInstance>& instances) 
 }
 
 /// Refuses, before anything is read, a scene whose draws add up past the limits (one accessor
-/// drawn by many nodes or primitives can multiply a small file). Counts are bounded by the data
-/// behind each accessor; the reader reports an accessor that claims more than its data.
+/// drawn by many nodes or primitives can multiply a small file), counting every attribute set
+/// the plan loads over every vertex. Counts are bounded by the data behind each accessor; the
+/// reader reports an accessor that claims more than its data.
 template <class Draws>
-void refuseOversizedScene(const tinygltf::Model& model, const Draws& draws, const std::string& label) {
+void refuseOversizedScene(const tinygltf::Model& model, const Draws& draws, const AttributePlan& plan,
+                          const std::string& label) {
   std::size_t vertices = 0, corners = 0;
   const auto countOf = [&](int accessor) { return boundedCount(model, accessor); };
+  const std::size_t maxVertices = std::min(kMaxTotalVertices, kMaxLoadedValues / plan.valuesPerVertex());
   for (const auto& draw : draws) {
     const auto& primitive = model.meshes[std::size_t(draw.mesh)].primitives[std::size_t(draw.primitive)];
     const std::size_t count = countOf(primitive.attributes.at("POSITION"));
     vertices += std::min(count, kMaxTotalVertices + 1);
     corners +=
         std::min(primitive.indices >= 0 ? countOf(primitive.indices) : count, 3 * kMaxTotalTriangles + 3);
-    if (vertices > kMaxTotalVertices || corners > 3 * kMaxTotalTriangles)
-      throw InputError(label + ": the scene draws more than " + std::to_string(kMaxTotalVertices) +
-                       " vertices or " + std::to_string(kMaxTotalTriangles) + " triangles (at node " +
-                       std::to_string(draw.node) + "); sdm does not load assets this large");
+    if (vertices > maxVertices || corners > 3 * kMaxTotalTriangles)
+      throw InputError(label + ": the scene draws more than " + std::to_string(maxVertices) +
+                       " vertices with " + std::to_string(plan.valuesPerVertex()) +
+                       " attribute values each, or " + std::to_string(kMaxTotalTriangles) +
+                       " triangles (at node " + std::to_string(draw.node) +
+                       "); sdm does not load assets this large");
   }
 }
 
@@ -311,9 +361,12 @@ Mesh buildMesh(const std::shared_ptr<GltfDocument>& document) {
             " without POSITION";
     throw InputError(label + ": no triangle primitive in the default scene (" + why + ")");
   }
-  refuseOversizedScene(model, draws, label);
+  AttributePlan plan;
+  for (const Draw& draw : draws)
+    plan.add(model, model.meshes[std::size_t(draw.mesh)].primitives[std::size_t(draw.primitive)]);
+  refuseOversizedScene(model, draws, plan, label);
 
-  MeshAssembler assembler(model, label);
+  MeshAssembler assembler(model, plan, label);
   for (const Draw& draw : draws)
     assembler.add(draw.node, draw.mesh, draw.primitive, draw.world, document->instances);
   document->loadedScalars = assembler.loadedScalars();

@@ -270,3 +270,44 @@ TEST_CASE("corrupted files never crash the reader") {
   }
   CHECK(loaded + refused == 300);
 }
+
+TEST_CASE("custom scalars past the limit stay in the document, however many share one accessor") {
+  const auto dir = sdm::test::scratchDir("gltf-bad-scalar-sets");
+  AssetBuilder asset = octahedronAsset();
+  const int shared = asset.addFloats({0, 1, 2, 3, 4, 5}, "SCALAR");
+  for (int i = 0; i < 100; ++i)
+    asset.json["meshes"][0]["primitives"][0]["attributes"]["_S" + std::to_string(100 + i)] = shared;
+  const auto path = save(asset, dir, "scalars", Packaging::Glb);
+  const Mesh mesh = readMesh(path);
+  REQUIRE(mesh.scalars.size() == 8);
+  CHECK(mesh.scalars[0].name == "_S100");
+  CHECK(mesh.scalars[0].values == std::vector<float>{0, 1, 2, 3, 4, 5});
+  // Written back, the asset still has all 100.
+  writeMesh(mesh, dir / "again.glb");
+  const Json again = readDocumentJson(dir / "again.glb");
+  std::size_t custom = 0;
+  for (const auto& [name, accessor] : again["meshes"][0]["primitives"][0]["attributes"].items())
+    custom += name.rfind("_S", 0) == 0;
+  CHECK(custom == 100);
+}
+
+TEST_CASE("attribute sets of zeros over millions of vertices are refused before anything is read") {
+  // 16.7 million vertices without a bufferView, each with 8 UV sets that share one accessor of
+  // zeros: 1.3 GB of floats from a file of 1 KB.
+  const auto dir = sdm::test::scratchDir("gltf-bad-zero-sets");
+  AssetBuilder asset;
+  const std::size_t count = std::size_t(1) << 24;
+  asset.json["accessors"] =
+      Json::array({Json::object({{"componentType", kFloat},
+                                 {"count", count},
+                                 {"type", "VEC3"},
+                                 {"min", {0, 0, 0}},
+                                 {"max", {0, 0, 0}}}),
+                   Json::object({{"componentType", kFloat}, {"count", count}, {"type", "VEC2"}})});
+  Json attributes = {{"POSITION", 0}};
+  for (int set = 0; set < 8; ++set) attributes["TEXCOORD_" + std::to_string(set)] = 1;
+  asset.addMeshNode(Json::array({Json::object({{"attributes", attributes}})}));
+  const auto path = save(asset, dir, "zeros", Packaging::Glb);
+  CHECK(std::filesystem::file_size(path) < 2000);
+  requireRefused(path, "sdm does not load assets this large");
+}
