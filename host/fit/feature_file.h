@@ -13,8 +13,10 @@
 
 namespace sdm {
 
-/// Throws InputError naming the file and the entry for malformed JSON, a missing field or a
-/// negative index. Range checks happen when the meshes are known (resolveFeatures).
+/// Throws InputError naming the file and the entry for a file that is not a regular file,
+/// malformed JSON (numbers out of a double's range included), a missing field, an index that is
+/// negative or past 2^32 - 1, or a coordinate that is not a finite float. Range checks against
+/// the meshes happen when they are known (resolveFeatures).
 std::vector<FeaturePair> readFeatureFile(const std::filesystem::path& path);
 
 }  // namespace sdm
