@@ -266,7 +266,7 @@ void MeshAssembler::add(int node, int meshIndex, int primitiveIndex, const glm::
       // conversion to another format and show up in `sdm info`.
       const AccessorValues values = attribute(accessor, attributeWhere, vertexCount, {1});
       auto it = std::find_if(mesh_.scalars.begin(), mesh_.scalars.end(),
-                             [&](const ScalarAttribute& s) { return s.name == name; });
+                             [&wanted = name](const ScalarAttribute& s) { return s.name == wanted; });
       if (it == mesh_.scalars.end()) {
         it = mesh_.scalars.insert(mesh_.scalars.end(), ScalarAttribute{name, {}});
         loadedScalars_.push_back(name);
