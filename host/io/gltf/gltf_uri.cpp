@@ -46,8 +46,10 @@ bool staysInsideLexically(std::string_view decoded) {
   return true;
 }
 
-/// Whether `path` lies under `folder`, both canonical, component by component.
+/// Whether `path` lies under `folder`, both canonical, component by component. Nothing lies under
+/// an empty folder (one that could not be resolved).
 bool isUnder(const std::filesystem::path& path, const std::filesystem::path& folder) {
+  if (folder.empty()) return false;
   auto p = path.begin();
   for (auto f = folder.begin(); f != folder.end(); ++f, ++p) {
     if (f->empty()) continue;  // the empty last component of a folder written with a trailing '/'
