@@ -29,6 +29,10 @@ constexpr std::size_t kMaxScalarAttributes = 8;                   // custom "_NA
 // Floats the loaded attributes may hold in all (1 GiB): kMaxTotalVertices vertices with a
 // position, a normal and one UV set.
 constexpr std::size_t kMaxLoadedValues = std::size_t(1) << 28;
+// Values (floats and indices) the scene may draw from accessors without a bufferView, over all
+// draws (16 MiB): such an accessor is zeros, plus its sparse values, that take no bytes of the
+// file, so a few hundred bytes could otherwise ask for the whole budget above.
+constexpr std::size_t kMaxValuesWithoutData = std::size_t(1) << 22;
 
 /// n for "PREFIX_n" (decimal, no sign, no leading zeros), or nothing.
 std::optional<int> setIndex(const std::string& name, const std::string& prefix) {
@@ -101,6 +105,12 @@ struct AttributePlan {
   }
   std::size_t valuesPerVertex() const {
     return 3 + (normals ? 3 : 0) + 2 * texcoordSets + 4 * colorSets + scalars.size();
+  }
+
+  /// Whether the mesh gets this attribute of a primitive (after add has seen every draw).
+  bool loads(const tinygltf::Model& model, const std::string& name, int accessor) const {
+    return name == "POSITION" || name == "NORMAL" || setIndex(name, "TEXCOORD_") || setIndex(name, "COLOR_") ||
+           (isCustomScalar(model, name, accessor) && loadsScalar(name));
   }
 
   void add(const tinygltf::Model& model, const tinygltf::Primitive& primitive) {
@@ -302,11 +312,25 @@ Mesh MeshAssembler::finish(const std::vector<GltfPrimitiveInstance>& instances) 
 template <class Draws>
 void refuseOversizedScene(const tinygltf::Model& model, const Draws& draws, const AttributePlan& plan,
                           const std::string& label) {
-  std::size_t vertices = 0, corners = 0;
+  std::size_t vertices = 0, corners = 0, withoutData = 0;
   const auto countOf = [&](int accessor) { return boundedCount(model, accessor); };
+  // The values an accessor without a bufferView would give (its count times its components).
+  const auto zeros = [&](int accessor) -> std::size_t {
+    if (accessor < 0 || std::size_t(accessor) >= model.accessors.size()) return 0;
+    const tinygltf::Accessor& a = model.accessors[std::size_t(accessor)];
+    if (a.bufferView >= 0) return 0;
+    return countOf(accessor) * std::size_t(std::max(tinygltf::GetNumComponentsInType(std::uint32_t(a.type)), 1));
+  };
   const std::size_t maxVertices = std::min(kMaxTotalVertices, kMaxLoadedValues / plan.valuesPerVertex());
   for (const auto& draw : draws) {
     const auto& primitive = model.meshes[std::size_t(draw.mesh)].primitives[std::size_t(draw.primitive)];
+    withoutData += zeros(primitive.indices);
+    for (const auto& [name, accessor] : primitive.attributes)
+      if (plan.loads(model, name, accessor)) withoutData += zeros(accessor);
+    if (withoutData > kMaxValuesWithoutData)
+      throw InputError(label + ": the scene draws more than " + std::to_string(kMaxValuesWithoutData) +
+                       " values from accessors without a bufferView (zeros that take no bytes of the file; at "
+                       "node " + std::to_string(draw.node) + "); sdm does not load assets this large");
     const std::size_t count = countOf(primitive.attributes.at("POSITION"));
     vertices += std::min(count, kMaxTotalVertices + 1);
     corners +=

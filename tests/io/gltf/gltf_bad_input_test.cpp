@@ -110,7 +110,7 @@ TEST_CASE("a .glb declaring huge lengths in a tiny file is refused without alloc
       document["accessors"][0].erase("bufferView");
       document["accessors"][0]["count"] = 3000000000ull;
     });
-    requireRefused(save(asset, dir, "zeros", Packaging::Glb), "refusing to allocate");
+    requireRefused(save(asset, dir, "zeros", Packaging::Glb), "values from accessors without a bufferView");
   }
 }
 
@@ -292,22 +292,37 @@ TEST_CASE("custom scalars past the limit stay in the document, however many shar
 }
 
 TEST_CASE("attribute sets of zeros over millions of vertices are refused before anything is read") {
-  // 16.7 million vertices without a bufferView, each with 8 UV sets that share one accessor of
-  // zeros: 1.3 GB of floats from a file of 1 KB.
+  // Millions of vertices without a bufferView, each with 8 UV sets that share one accessor of
+  // zeros: a file of a few hundred bytes. 14,034,059 vertices (fuzz_gltf's find) fit the
+  // loaded-values budget (19 floats each, 1 GiB in all) and took ASan 11 s to load; 2^24 do not.
   const auto dir = sdm::test::scratchDir("gltf-bad-zero-sets");
+  for (const std::size_t count : {std::size_t(14034059), std::size_t(1) << 24}) {
+    AssetBuilder asset;
+    asset.json["accessors"] = Json::array({Json::object({{"componentType", kFloat},
+                                                         {"count", count},
+                                                         {"type", "VEC3"},
+                                                         {"min", {0, 0, 0}},
+                                                         {"max", {0, 0, 0}}}),
+                                           Json::object({{"componentType", kFloat}, {"count", count}, {"type", "VEC2"}})});
+    Json attributes = {{"POSITION", 0}};
+    for (int set = 0; set < 8; ++set) attributes["TEXCOORD_" + std::to_string(set)] = 1;
+    asset.addMeshNode(Json::array({Json::object({{"attributes", attributes}})}));
+    const auto path = save(asset, dir, "zeros-" + std::to_string(count), Packaging::Glb);
+    CHECK(std::filesystem::file_size(path) < 1000);
+    requireRefused(path, "more than 4194304 values from accessors without a bufferView");
+  }
+}
+
+TEST_CASE("attribute sets over an instanced mesh count against the loaded-values budget") {
+  // 1,000 real vertices with 8 UV sets, drawn by 20,000 nodes: 20 million vertices, under the
+  // vertex limit, but 19 floats each, past the 2^28 floats the mesh may hold.
+  const auto dir = sdm::test::scratchDir("gltf-bad-instanced-sets");
   AssetBuilder asset;
-  const std::size_t count = std::size_t(1) << 24;
-  asset.json["accessors"] =
-      Json::array({Json::object({{"componentType", kFloat},
-                                 {"count", count},
-                                 {"type", "VEC3"},
-                                 {"min", {0, 0, 0}},
-                                 {"max", {0, 0, 0}}}),
-                   Json::object({{"componentType", kFloat}, {"count", count}, {"type", "VEC2"}})});
-  Json attributes = {{"POSITION", 0}};
-  for (int set = 0; set < 8; ++set) attributes["TEXCOORD_" + std::to_string(set)] = 1;
-  asset.addMeshNode(Json::array({Json::object({{"attributes", attributes}})}));
-  const auto path = save(asset, dir, "zeros", Packaging::Glb);
-  CHECK(std::filesystem::file_size(path) < 2000);
-  requireRefused(path, "sdm does not load assets this large");
+  const int position = asset.addFloats(std::vector<float>(3 * 1000, 0.5f), "VEC3", true);
+  const int uv = asset.addFloats(std::vector<float>(2 * 1000, 0.25f), "VEC2");
+  Json attributes = {{"POSITION", position}};
+  for (int set = 0; set < 8; ++set) attributes["TEXCOORD_" + std::to_string(set)] = uv;
+  asset.json["meshes"] = Json::array({Json::object({{"primitives", Json::array({Json::object({{"attributes", attributes}})})}})});
+  for (int n = 0; n < 20000; ++n) asset.addNode({{"mesh", 0}}, true);
+  requireRefused(save(asset, dir, "instanced", Packaging::Glb), "vertices with 19 attribute values each");
 }
