@@ -20,14 +20,16 @@ find_path(SDM_STB_INCLUDE stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 # Everything is instrumented for coverage and checked; -fno-sanitize-recover makes the first
 # undefined behaviour a finding instead of a log line.
-set(SDM_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+# Line tables are enough for symbolized reports and compile faster than full debug information.
+set(SDM_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+    -gline-tables-only -O1)
 add_compile_options(${SDM_FUZZ_FLAGS} -fsanitize=fuzzer-no-link -Wall -Wextra)
 add_link_options(-fsanitize=address,undefined)
 add_compile_definitions(GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
 file(GLOB SDM_READER_SOURCES CONFIGURE_DEPENDS
-     ${SDM_ROOT}/host/io/*.cpp ${SDM_ROOT}/host/io/input/*.cpp ${SDM_ROOT}/host/io/gltf/*.cpp
-     ${SDM_ROOT}/host/mesh/*.cpp)
+     ${SDM_ROOT}/host/io/*.cpp ${SDM_ROOT}/host/io/input/*.cpp ${SDM_ROOT}/host/io/gltf/*.cpp)
+list(APPEND SDM_READER_SOURCES ${SDM_ROOT}/host/mesh/weld.cpp)  # the STL reader welds corners
 add_library(sdm_fuzz_readers STATIC ${SDM_READER_SOURCES} tinygltf_implementation.cpp
             ${SDM_ROOT}/host/fit/feature_file.cpp ${SDM_ROOT}/host/primitives/primitive_spec.cpp)
 target_include_directories(sdm_fuzz_readers PUBLIC ${SDM_ROOT}/host ${SDM_TINYGLTF_INCLUDE})
