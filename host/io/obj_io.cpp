@@ -7,11 +7,11 @@
 #include <optional>
 
 #include "io/color_space.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
 #include "io/obj_document.h"
 #include "io/output_buffer.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {
@@ -170,8 +170,12 @@ class ObjReader {
         document_->normalUses.emplace_back(n, vertex);
       }
     }
+    if (const auto vertex = revisitedVertex(corners_, scratch_))
+      fail("face " + std::to_string(document_->polygons.size()) + " comes back to vertex " +
+           std::to_string(std::uint64_t{*vertex} + 1) +
+           " after leaving it; a polygon's corners must be distinct");
     document_->polygons.add(corners_);
-    appendFanTriangles(corners_, triangles_);
+    appendPolygonTriangles(corners_, triangles_);
   }
 
   Mesh finish() {
@@ -204,7 +208,7 @@ class ObjReader {
   std::string_view text_;
   LineScanner lines_;
   std::vector<std::string_view> tokens_;
-  std::vector<std::uint32_t> corners_;
+  std::vector<std::uint32_t> corners_, scratch_;
 
   std::vector<glm::vec3> positions_, normals_;
   std::vector<glm::vec2> texcoords_;
@@ -347,6 +351,9 @@ void writeGeneric(const Mesh& mesh, OutputBuffer& buffer) {
 Mesh readObj(const std::filesystem::path& path) {
   auto document = std::make_shared<ObjDocument>();
   document->text = readFileBytes(path);
+  // The document keeps the text without a byte-order mark: every offset into it refers to the
+  // text the reader parsed, and the file is written back without one.
+  document->text.erase(0, document->text.size() - withoutUtf8Bom(document->text).size());
   return ObjReader(path, std::move(document)).read();
 }
 
@@ -354,7 +361,7 @@ void writeObj(const Mesh& mesh, std::ostream& out) {
   OutputBuffer buffer(out);
   const auto* document = dynamic_cast<const ObjDocument*>(mesh.source.get());
   if (document != nullptr && document->positionLines.size() == mesh.vertexCount() &&
-      isFanTriangulationOf(mesh.triangles, document->polygons))
+      isTriangulationOf(mesh.triangles, document->polygons))
     writeFromDocument(mesh, *document, buffer);
   else
     writeGeneric(mesh, buffer);

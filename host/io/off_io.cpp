@@ -4,11 +4,11 @@
 #include <memory>
 
 #include "io/color_space.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
 #include "io/off_document.h"
 #include "io/output_buffer.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {
@@ -145,13 +145,14 @@ class OffReader {
   }
 
   void readVertices() {
-    // Counts may lie; the bytes cannot: a vertex line takes at least 6 bytes ("0 0 0\n").
-    const std::size_t plausible = plausibleCount(vertexCount_, bytesLeft(), 6);
-    positions_.reserve(plausible);
     const std::size_t coordinates = layout_.homogeneous ? 4 : 3;
     const std::size_t base = coordinates + (layout_.normals ? 3 : 0);
     const std::size_t texcoordNumbers = layout_.texcoords ? 2 : 0;
     const std::size_t minimum = base + texcoordNumbers + (layout_.colors ? 1 : 0);
+    // Counts may lie; the bytes cannot: each number of a vertex line takes at least 2 bytes
+    // ("0 0 0\n" is 6).
+    const std::size_t plausible = plausibleCount(vertexCount_, bytesLeft(), 2 * minimum);
+    positions_.reserve(plausible);
     if (layout_.normals) normals_.reserve(plausible);
 
     for (std::size_t v = 0; v < vertexCount_; ++v) {
@@ -207,7 +208,7 @@ class OffReader {
     triangles_.reserve(plausible);
     polygons_.offsets.reserve(plausible + 1);
     polygons_.indices.reserve(plausible * 3);
-    std::vector<std::uint32_t> corners;
+    std::vector<std::uint32_t> corners, scratch;
     for (std::size_t f = 0; f < faceCount_; ++f) {
       if (!nextSignificantLine())
         fail("header declares " + std::to_string(faceCount_) + " faces but the file ends after " +
@@ -228,8 +229,11 @@ class OffReader {
                std::to_string(vertexCount_) + " vertices");
         corners.push_back(static_cast<std::uint32_t>(index));
       }
+      if (const auto vertex = revisitedVertex(corners, scratch))
+        fail(face() + " comes back to vertex " + std::to_string(*vertex) +
+             " after leaving it; a polygon's corners must be distinct");
       polygons_.add(corners);
-      appendFanTriangles(corners, triangles_);
+      appendPolygonTriangles(corners, triangles_);
       keepExtra(faceExtras_, f,
                 tokens_.size() > size + 1 ? spanOfTokens(tokens_[size + 1], tokens_.back()) : "");
     }
@@ -381,14 +385,14 @@ void writeGeneric(const Mesh& mesh, OutputBuffer& buffer) {
 
 Mesh readOff(const std::filesystem::path& path) {
   const std::string bytes = readFileBytes(path);
-  return OffReader(path, bytes).read();
+  return OffReader(path, withoutUtf8Bom(bytes)).read();
 }
 
 void writeOff(const Mesh& mesh, std::ostream& out) {
   OutputBuffer buffer(out);
   const auto* document = dynamic_cast<const OffDocument*>(mesh.source.get());
   if (document != nullptr && document->vertexCount == mesh.vertexCount() &&
-      isFanTriangulationOf(mesh.triangles, document->polygons))
+      isTriangulationOf(mesh.triangles, document->polygons))
     writeFromDocument(mesh, *document, buffer);
   else
     writeGeneric(mesh, buffer);

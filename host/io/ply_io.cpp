@@ -8,12 +8,12 @@
 
 #include "io/byte_order.h"
 #include "io/color_space.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
 #include "io/ply_document.h"
 #include "io/ply_header.h"
 #include "io/polygon_list.h"
-#include "io/read_error.h"
 #include "io/text_scanner.h"
 
 namespace sdm {
@@ -80,6 +80,7 @@ class AsciiBody {
 
   // Tokens are read one at a time, so a long list cannot make the reader allocate ahead.
   bool canHold(double, PlyType) const { return true; }
+  std::size_t bytesLeft() const { return tokens_.bytesLeft(); }
   [[noreturn]] void endsEarly(const PlyElement& element, std::uint64_t i) const {
     throwReadError(path_, endsIn(element, i), lineRef(tokens_.lineNumber()));
   }
@@ -127,8 +128,9 @@ class BinaryBody {
   }
 
   bool canHold(double items, PlyType type) const {
-    return items * static_cast<double>(plyTypeSize(type)) <= static_cast<double>(bytes_.size() - position_);
+    return items * static_cast<double>(plyTypeSize(type)) <= static_cast<double>(bytesLeft());
   }
+  std::size_t bytesLeft() const { return bytes_.size() - position_; }
   [[noreturn]] void endsEarly(const PlyElement& element, std::uint64_t i) const {
     throwReadError(path_, endsIn(element, i));
   }
@@ -154,7 +156,8 @@ struct FaceIndexList {
 
 template <typename Body>
 void checkFace(const PlyProperty& list, std::uint64_t f, const FaceIndexList& faces,
-               const PlyElement& element, const Body& body) {
+               const PlyElement& element, const Body& body, std::vector<std::uint32_t>& corners,
+               std::vector<std::uint32_t>& scratch) {
   const std::size_t begin = list.listOffsets[f], end = list.listOffsets[f + 1];
   auto face = [f] { return "face " + std::to_string(f); };  // only built for a message
   if (end - begin < 3)
@@ -170,25 +173,34 @@ void checkFace(const PlyProperty& list, std::uint64_t f, const FaceIndexList& fa
                 element, f);
     }
   }
+  corners.clear();
+  for (std::size_t c = begin; c < end; ++c) corners.push_back(static_cast<std::uint32_t>(list.values[c]));
+  if (const auto vertex = revisitedVertex(corners, scratch))
+    body.fail(face() + " comes back to vertex " + std::to_string(*vertex) +
+                  " after leaving it; a polygon's corners must be distinct",
+              element, f);
 }
 
 template <typename Body>
-void readBody(PlyDocument& document, Body& body, std::size_t bodyBytes, const FaceIndexList& faces) {
+void readBody(PlyDocument& document, Body& body, const FaceIndexList& faces) {
   const bool ascii = document.encoding == PlyEncoding::Ascii;
+  std::vector<std::uint32_t> corners, scratch;  // a face's, for checkFace
   for (std::size_t e = 0; e < document.elements.size(); ++e) {
     PlyElement& element = document.elements[e];
     if (element.properties.empty()) continue;  // nothing to read, however large the count
 
-    // The header's count may lie; reserve only what the body's bytes could hold.
+    // The header's count may lie: reserve one value per instance (or one list offset) only for
+    // as many instances as the bytes left could hold (an instance takes at least 2 bytes per
+    // property in ASCII, its scalars' and list counts' sizes in binary). A list's items reserve
+    // nothing: their number is known only as they are read.
     std::size_t minimumBytes = 0;
     for (const PlyProperty& property : element.properties)
       minimumBytes += ascii ? 2 : plyTypeSize(property.isList() ? *property.listCountType : property.type);
-    const std::size_t plausible = plausibleCount(element.count, bodyBytes, minimumBytes);
+    const std::size_t plausible = plausibleCount(element.count, body.bytesLeft(), minimumBytes);
     for (PlyProperty& property : element.properties) {
       if (property.isList()) {
         property.listOffsets.reserve(plausible + 1);
         property.listOffsets.push_back(0);
-        property.values.reserve(plausible * 3);
       } else {
         property.values.reserve(plausible);
       }
@@ -207,7 +219,8 @@ void readBody(PlyDocument& document, Body& body, std::size_t bodyBytes, const Fa
           property.values.push_back(body.read(property.type, element, i));
         property.listOffsets.push_back(property.values.size());
       }
-      if (e == faces.element) checkFace(element.properties[faces.property], i, faces, element, body);
+      if (e == faces.element)
+        checkFace(element.properties[faces.property], i, faces, element, body, corners, scratch);
     }
   }
 }
@@ -285,7 +298,8 @@ void readVertexAttributes(const std::filesystem::path& path, const PlyElement& v
 }  // namespace
 
 Mesh readPly(const std::filesystem::path& path) {
-  const std::string bytes = readFileBytes(path);
+  const std::string file = readFileBytes(path);
+  const std::string_view bytes = withoutUtf8Bom(file);
   auto document = std::make_shared<PlyDocument>();
   const PlyBodyStart start = parsePlyHeader(path, bytes, *document);
 
@@ -308,13 +322,13 @@ Mesh readPly(const std::filesystem::path& path) {
     }
   }
 
-  const std::string_view body = std::string_view(bytes).substr(start.offset);
+  const std::string_view body = bytes.substr(start.offset);
   if (document->encoding == PlyEncoding::Ascii) {
     AsciiBody reader(path, body, start.firstLine);
-    readBody(*document, reader, body.size(), faces);
+    readBody(*document, reader, faces);
   } else {
     BinaryBody reader(path, body, document->encoding == PlyEncoding::BinaryBigEndian);
-    readBody(*document, reader, body.size(), faces);
+    readBody(*document, reader, faces);
   }
 
   Mesh mesh;
@@ -327,7 +341,7 @@ Mesh readPly(const std::filesystem::path& path) {
       polygon.clear();
       for (std::size_t c = list.listOffsets[f]; c < list.listOffsets[f + 1]; ++c)
         polygon.push_back(static_cast<std::uint32_t>(list.values[c]));  // checked while read
-      appendFanTriangles(polygon, mesh.triangles);
+      appendPolygonTriangles(polygon, mesh.triangles);
     }
   }
   mesh.source = std::move(document);

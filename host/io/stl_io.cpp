@@ -4,9 +4,10 @@
 #include <limits>
 
 #include "io/byte_order.h"
-#include "io/file_bytes.h"
+#include "io/input/file_bytes.h"
+#include "io/input/read_error.h"
 #include "io/number_text.h"
-#include "io/read_error.h"
+#include "io/polygon_list.h"
 #include "io/text_scanner.h"
 #include "mesh/weld.h"
 
@@ -22,12 +23,13 @@ std::uint64_t declaredTriangles(std::string_view bytes) {
 }
 
 // Binary files often start with "solid" too, so the size decides first: a file of exactly
-// 84 + 50 n bytes is binary. Otherwise "solid" followed by text means ASCII.
+// 84 + 50 n bytes is binary. Otherwise "solid" followed by text (after a byte-order mark, if
+// any) means ASCII.
 bool isAscii(std::string_view bytes) {
   if (bytes.size() >= kBinaryPreamble &&
       bytes.size() == kBinaryPreamble + kBinaryTriangleBytes * declaredTriangles(bytes))
     return false;
-  const std::string_view start = trimWhitespace(bytes.substr(0, 512));
+  const std::string_view start = trimWhitespace(withoutUtf8Bom(bytes).substr(0, 512));
   if (!start.starts_with("solid")) return false;
   return std::none_of(start.begin(), start.end(), [](char c) {
     const unsigned char u = static_cast<unsigned char>(c);
@@ -133,8 +135,16 @@ class AsciiStlReader {
     }
     if (polygon_.size() < 3)
       failInFacet("a facet has " + std::to_string(polygon_.size()) + " vertices; it needs at least 3");
-    for (std::size_t i = 1; i + 1 < polygon_.size(); ++i)  // a fan, for exporters that write polygons
-      corners_.insert(corners_.end(), {polygon_[0], polygon_[i], polygon_[i + 1]});
+    // Exporters that write polygons: triangulated as every reader triangulates a polygon, and
+    // refused as every reader refuses one that comes back to a corner (by position here).
+    if (polygon_.size() > 3 && revisitedVertex(weldByPosition(polygon_).toWelded, scratch_))
+      failInFacet("the facet comes back to a corner after leaving it; a polygon's corners must be distinct");
+    cornerIndices_.resize(polygon_.size());
+    for (std::uint32_t i = 0; i < cornerIndices_.size(); ++i) cornerIndices_[i] = i;
+    facetTriangles_.clear();
+    appendPolygonTriangles(cornerIndices_, facetTriangles_);
+    for (const glm::uvec3& t : facetTriangles_)
+      corners_.insert(corners_.end(), {polygon_[t.x], polygon_[t.y], polygon_[t.z]});
     expect("endfacet");
     inFacet_ = false;
     ++facets_;
@@ -143,6 +153,8 @@ class AsciiStlReader {
   const std::filesystem::path& path_;
   TokenScanner tokens_;
   std::vector<glm::vec3> corners_, polygon_;
+  std::vector<std::uint32_t> cornerIndices_, scratch_;
+  std::vector<glm::uvec3> facetTriangles_;
   std::size_t facets_ = 0;
   bool inFacet_ = false;
   bool solidSeen_ = false;
@@ -153,7 +165,7 @@ class AsciiStlReader {
 Mesh readStl(const std::filesystem::path& path) {
   const std::string bytes = readFileBytes(path);
   const std::vector<glm::vec3> corners =
-      isAscii(bytes) ? AsciiStlReader(path, bytes).read() : readBinaryCorners(path, bytes);
+      isAscii(bytes) ? AsciiStlReader(path, withoutUtf8Bom(bytes)).read() : readBinaryCorners(path, bytes);
   if (corners.size() > std::numeric_limits<std::uint32_t>::max())
     throwReadError(
         path, "file has " + std::to_string(corners.size() / 3) + " triangles; sdm reads at most 1431655765");
