@@ -295,6 +295,45 @@ void readVertexAttributes(const std::filesystem::path& path, const PlyElement& v
   }
 }
 
+// A "tristrips" element (scanners and VCG write them): each list is strips of vertex indices
+// separated by -1; a strip's i-th triangle is (v_i, v_{i+1}, v_{i+2}) with every other one turned
+// so that all keep the strip's winding. Triangles that repeat a vertex only join strips.
+void appendTriangleStrips(const std::filesystem::path& path, const PlyDocument& document, std::uint64_t vertexCount,
+                          std::vector<glm::uvec3>& triangles) {
+  const PlyElement* strips = document.find("tristrips");
+  if (strips == nullptr) return;
+  const PlyProperty* list = nullptr;
+  for (const PlyProperty& property : strips->properties)
+    if (property.isList() && (property.name == "vertex_indices" || property.name == "vertex_index")) list = &property;
+  if (list == nullptr) {
+    if (strips->count > 0) throwReadError(path, "the tristrips element has no vertex_indices list", lineRef(strips->lastHeaderLine + 1));
+    return;
+  }
+  for (std::size_t s = 0; s + 1 < list->listOffsets.size(); ++s) {
+    std::vector<std::uint32_t> strip;
+    auto flush = [&] {
+      for (std::size_t i = 0; i + 2 < strip.size(); ++i) {
+        const glm::uvec3 t = i % 2 == 0 ? glm::uvec3(strip[i], strip[i + 1], strip[i + 2])
+                                         : glm::uvec3(strip[i + 1], strip[i], strip[i + 2]);
+        if (t.x != t.y && t.y != t.z && t.z != t.x) triangles.push_back(t);
+      }
+      strip.clear();
+    };
+    for (std::size_t c = list->listOffsets[s]; c < list->listOffsets[s + 1]; ++c) {
+      const double index = list->values[c];
+      if (index == -1.0) {
+        flush();
+        continue;
+      }
+      if (!(index >= 0 && index < double(vertexCount) && index == std::floor(index)))
+        throwReadError(path, "tristrips " + std::to_string(s) + " uses vertex " + std::to_string(index) + " but the file has " +
+                                 std::to_string(vertexCount) + " vertices");
+      strip.push_back(std::uint32_t(index));
+    }
+    flush();
+  }
+}
+
 }  // namespace
 
 Mesh readPly(const std::filesystem::path& path) {
@@ -344,6 +383,7 @@ Mesh readPly(const std::filesystem::path& path) {
       appendPolygonTriangles(polygon, mesh.triangles);
     }
   }
+  if (faces.element == kNone) appendTriangleStrips(path, *document, vertices->count, mesh.triangles);
   mesh.source = std::move(document);
   return mesh;
 }

@@ -354,7 +354,7 @@ Mesh buildMesh(const std::shared_ptr<GltfDocument>& document) {
     int node, mesh, primitive;
     glm::dmat4 world;
   };
-  std::vector<Draw> draws;
+  std::vector<Draw> draws, pointDraws;  // point primitives are drawn only when no triangles are (a point cloud)
   std::size_t meshNodes = 0, otherModes = 0, withoutPositions = 0;
   for (const PlacedNode& placed : placeSceneNodes(model, label)) {
     const tinygltf::Node& node = model.nodes[std::size_t(placed.node)];
@@ -369,7 +369,9 @@ Mesh buildMesh(const std::shared_ptr<GltfDocument>& document) {
     const glm::dmat4 world = node.skin >= 0 ? glm::dmat4(1.0) : placed.world;
     const auto& primitives = model.meshes[std::size_t(node.mesh)].primitives;
     for (std::size_t p = 0; p < primitives.size(); ++p) {
-      if (!isTriangleMode(primitives[p].mode)) {
+      if (primitives[p].mode == TINYGLTF_MODE_POINTS && primitives[p].attributes.count("POSITION")) {
+        pointDraws.push_back({placed.node, node.mesh, int(p), world});
+      } else if (!isTriangleMode(primitives[p].mode)) {
         ++otherModes;
       } else if (primitives[p].attributes.count("POSITION") == 0) {
         ++withoutPositions;  // the spec says such a primitive is not drawn
@@ -378,6 +380,7 @@ Mesh buildMesh(const std::shared_ptr<GltfDocument>& document) {
       }
     }
   }
+  if (draws.empty()) draws = std::move(pointDraws);
   if (draws.empty()) {
     std::string why = "no node of the scene draws a mesh";
     if (meshNodes > 0)
