@@ -91,10 +91,12 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   const std::optional<DataSupport> support = reference ? std::optional<DataSupport>(std::in_place, *reference) : std::nullopt;
 
   FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target);
-  if (support && !data->isPointCloud()) {
+  if (support && !data->isPointCloud() && reference->proxyOnData.empty()) {
     // Over data, a face is judged against the data's normal; elsewhere against the proxy's. A
-    // point cloud's orientation is its proxy's (its normals are turned to agree with it), and a
-    // face's nearest sample may lie on another sheet of a thin part: a cloud is judged by its proxy.
+    // proxy that holds the data (its data triangles labelled) has the data's own orientation
+    // there, with normals that do not end at the data's borders: it judges everywhere. A point
+    // cloud's orientation is its proxy's (its normals are turned to agree with it), and a face's
+    // nearest sample may lie on another sheet of a thin part: a cloud is judged by its proxy.
     const FaceOrientation againstData = classifyFaceOrientation(positions, triangles, *data);
     std::vector<std::uint8_t> flippedOnProxy(triangles.size(), 0), flippedOnData(triangles.size(), 0);
     for (std::uint32_t f : orientation.flipped) flippedOnProxy[f] = 1;

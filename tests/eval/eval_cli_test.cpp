@@ -58,12 +58,26 @@ TEST_CASE("sdm eval refuses input it cannot use, with one line and exit 2", "[ev
   const Files files;
   const std::string mesh = shellQuote(files.sphere);
   expectOneLineRefusal(runSdm("eval " + mesh + " --target " + shellQuote((files.dir / "absent.off").string())), "absent.off");
-  expectOneLineRefusal(runSdm("eval " + mesh + " --target " + shellQuote(files.open)), "open mesh");
+  // An open target is measured against its data (docs/targets.md); one with nothing to fit is refused.
+  writeFile(files.dir / "line.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 3 3 3\n");
+  expectOneLineRefusal(runSdm("eval " + mesh + " --target " + shellQuote((files.dir / "line.obj").string())), "on one line");
   expectOneLineRefusal(runSdm("eval " + mesh + " --target sphere:L=x"), "sphere:L=x");
   expectOneLineRefusal(runSdm("eval " + mesh + " --target sphere --source " + shellQuote(files.small)),
                        "not the same mesh as " + files.sphere + " (42 vs 162 vertices)");
   expectOneLineRefusal(runSdm("eval " + shellQuote((files.dir / "absent.ply").string()) + " --target sphere"), "absent.ply");
   expectOneLineRefusal(runSdm("eval " + mesh), "--target");
+}
+
+TEST_CASE("sdm eval measures against an open target's data", "[eval][cli]") {
+  const Files files;
+  const auto open = files.dir / "open-tetrahedron.off";  // a tetrahedron without its base
+  writeFile(open, "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n");
+  const CommandResult r = runSdm("eval " + shellQuote(files.sphere) + " --target " + shellQuote(open.string()) + " --json --samples 1000");
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exitCode == 0);
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  CHECK(report["measured_against"] == "data");
+  CHECK(report.contains("vertices_without_data"));
 }
 
 TEST_CASE("sdm eval --list-defects names the flipped faces and the crossing pairs", "[eval][cli]") {

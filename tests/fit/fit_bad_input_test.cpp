@@ -19,14 +19,15 @@ TEST_CASE("fit refuses what it cannot fit", "[fit][bad-input]") {
   const auto dir = scratchDir("fit-bad-input");
   const std::string out = shellQuote((dir / "out.glb").string());
   writeFile(dir / "open.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n");
-  SECTION("an open target") {
-    expectRefusal(runSdm("fit sphere:L2 " + shellQuote((dir / "open.off").string()) + " -o " + out), "open mesh");
+  SECTION("a target whose points all lie on one line (an open or genus-1 target is fitted: real_targets_test)") {
+    writeFile(dir / "line.obj", "v 0 0 0\nv 1 1 0\nv 2 2 0\nv 3 3 0\nv 4 4 0\nf 1 2 3\nf 3 4 5\n");
+    expectRefusal(runSdm("fit sphere:L2 " + shellQuote((dir / "line.obj").string()) + " -o " + out), "on one line");
   }
   SECTION("an open template") {
     expectRefusal(runSdm("fit " + shellQuote((dir / "open.off").string()) + " sphere -o " + out), "open mesh");
   }
-  SECTION("a genus-1 target") {
-    expectRefusal(runSdm("fit sphere:L2 " + shellQuote(cgalMesh("knot1").string()) + " -o " + out), "not genus 0");
+  SECTION("a genus-1 template") {
+    expectRefusal(runSdm("fit " + shellQuote(cgalMesh("knot1").string()) + " sphere -o " + out), "not genus 0");
   }
   SECTION("a feature index out of range") {
     writeFile(dir / "features.json", R"({"features": [{"vertex": 99999, "point": [0, 0, 0]}]})");
