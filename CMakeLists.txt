@@ -39,7 +39,6 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE ON)
 find_package(CGAL 5.5 REQUIRED)
 include(CGAL_Eigen3_support)
 include(CGAL_TBB_support)
-find_package(meshoptimizer REQUIRED)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

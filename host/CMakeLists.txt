@@ -21,7 +21,7 @@ sdm_host_module(sdm_primitives primitives sdm_mesh TBB::tbb)
 sdm_host_module(sdm_geometry geometry embree TBB::tbb)
 sdm_host_module(sdm_param param sdm_geometry TBB::tbb)
 sdm_host_module(sdm_target target sdm_mesh sdm_geometry CGAL::CGAL CGAL::Eigen3_support CGAL::TBB_support
-                meshoptimizer::meshoptimizer Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)
+                Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)
 sdm_host_module(sdm_fit fit sdm_param sdm_geometry sdm_mesh sdm_primitives sdm_io_input nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen)
 sdm_host_module(sdm_eval eval sdm_fit sdm_geometry sdm_mesh TBB::tbb nlohmann_json::nlohmann_json)
 sdm_host_module(sdm_pipeline pipeline sdm_fit sdm_eval sdm_io sdm_primitives sdm_target nlohmann_json::nlohmann_json TBB::tbb)

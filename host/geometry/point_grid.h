@@ -26,6 +26,9 @@ class PointGrid {
   /// (1e-12 of the extent) about 130 steps reach one cell, so this bound is never the one that
   /// stops a finite grid; it keeps the loop finite whatever the input (grid_layout.comp has it too).
   static constexpr int kMaxGrowthSteps = 512;
+  /// Cells from the grid beyond which a query's cell coordinates are clamped: ints hold them, and
+  /// shells are searched only from where they meet the grid.
+  static constexpr float kFarCells = 16777216.0f;
 
   /// Grids `points` with cubic cells of side `cellSize`, enlarged if the grid would exceed maxCells.
   /// A cell size of +infinity means one cell. Throws std::invalid_argument when a point is not
@@ -73,13 +76,14 @@ class PointGrid {
 
 // ---- implementation of the templates ----
 
-// The cell holding p, clamped to one cell outside the grid on each side: far queries visit the
-// same cells as their clamped ones (in the same order of shells), and the float-to-int conversion
-// stays defined for any p. NaN counts as below the grid.
+// The cell holding p, outside the grid too (a query outside the points' box has its shells
+// counted from where it is, so that the distance bound of nearest() stays tight), its coordinates
+// clamped to +-kFarCells so that the float-to-int conversion stays defined for any p. NaN counts
+// as below the grid.
 inline glm::ivec3 PointGrid::cellOf(const glm::vec3& p) const {
   const glm::vec3 c = (p - origin_) / cellSize_;
-  auto axis = [](float t, int dim) { return !(t >= 0.0f) ? -1 : t >= float(dim) ? dim : int(t); };
-  return {axis(c.x, dims_.x), axis(c.y, dims_.y), axis(c.z, dims_.z)};
+  auto axis = [](float t) { return !(t >= -kFarCells) ? -int(kFarCells) : t >= kFarCells ? int(kFarCells) : int(std::floor(t)); };
+  return {axis(c.x), axis(c.y), axis(c.z)};
 }
 
 template <typename Visit>
@@ -113,7 +117,10 @@ std::int32_t PointGrid::nearest(const glm::vec3& query, Accept&& accept, float m
   float best = maxDistance < std::numeric_limits<float>::infinity() ? maxDistance * maxDistance
                                                                      : std::numeric_limits<float>::infinity();
   std::int32_t bestIndex = -1;
-  for (int r = 0; r <= lastShell; ++r) {
+  // Shells nearer than this to a centre outside the grid hold no cell of it.
+  const int firstShell = std::max({0, -centre.x, centre.x - dims_.x + 1, -centre.y, centre.y - dims_.y + 1, -centre.z,
+                                   centre.z - dims_.z + 1});
+  for (int r = firstShell; r <= lastShell; ++r) {
     if (r > 0) {
       const float bound = float(r - 1) * cellSize_ + wall;
       if (bound * bound > best) break;

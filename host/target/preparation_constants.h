@@ -2,6 +2,7 @@
 // Every tuned number of the target preparation, with its unit and the reason for its value.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 namespace sdm {
 
@@ -26,9 +27,14 @@ inline constexpr unsigned kNormalNeighbours = 18;
 inline constexpr double kPoissonAngleDegrees = 20.0;
 inline constexpr double kPoissonRadiusSpacings = 30.0;
 inline constexpr double kPoissonDistanceSpacings = 0.375;
-/// Points (count) above which a cloud is subsampled before reconstruction: the surface needs no
-/// more, and reconstruction time grows with the count.
-inline constexpr std::size_t kMaxReconstructionPoints = 60000;
+/// Points (count) above which a cloud is subsampled before reconstruction, and the subsample's
+/// size: a proxy needs no more (its surface has a few thousand vertices), and Poisson's time grows
+/// with the count (measured on this project's 2-core machine: 12 s for 58,824 points of a
+/// 1,000,000-point bunny, 3 s for bunny00's 37,706 vertices).
+inline constexpr std::size_t kMaxReconstructionPoints = 40000;
+inline constexpr std::size_t kReconstructionSample = 20000;
+/// Seed of the subsample (a fixed one: the same cloud gives the same proxy).
+inline constexpr std::uint64_t kReconstructionSampleSeed = 1;
 /// Share of points whose normals the spanning tree may leave unoriented before the cloud counts
 /// as not one closed sheet (several scans, a height field) and is wrapped instead.
 inline constexpr double kMaxUnorientedShare = 0.02;
@@ -51,11 +57,10 @@ inline constexpr std::array<double, 5> kWrapAlphaDivisors{60.0, 40.0, 30.0, 20.0
 inline constexpr double kMaxUncoveredShare = 0.005;
 /// The wrap's offset as a share of its alpha (the ratio CGAL's examples use).
 inline constexpr double kWrapOffsetShare = 1.0 / 30.0;
-/// Triangles (count) above which the proxy is simplified: the sphere maps and the finish cost
-/// grow with the proxy, and a fit of 10,000-40,000 vertices needs no finer one.
+/// Triangles (count) above which the proxy is made anew, coarser (a Poisson surface through a
+/// subsample of its vertices): the sphere maps and the finish cost grow with the proxy, and a fit
+/// of 10,000-40,000 vertices needs no finer one.
 inline constexpr std::size_t kMaxProxyTriangles = 200000;
-/// Triangles (count) of a simplified proxy: about CGAL's bunny00, on which a sphere:L5 fit is fast.
-inline constexpr std::size_t kSimplifiedProxyTriangles = 60000;
 /// How far (share of the diagonal) a fit on a simplified proxy may lie from the full data: the
 /// simplifier's error bound, with room for the fit's own distance to the proxy.
 inline constexpr double kSimplifiedSnapReachShare = 0.01;

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/errors.h"
+#include "core/random.h"
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
 #include "mesh/mesh_report.h"
@@ -21,7 +22,6 @@
 #include "target/preparation_constants.h"
 #include "target/soup_repair.h"
 #include "target/surface_closing.h"
-#include "target/surface_simplification.h"
 
 namespace sdm {
 namespace {
@@ -95,6 +95,17 @@ FinitePart finitePart(const Mesh& mesh) {
     part.soup.triangles.push_back(t);
   }
   return part;
+}
+
+// Area-weighted vertex normals of a closed outward surface.
+std::vector<glm::vec3> vertexNormals(const TriangleSoup& surface) {
+  std::vector<glm::vec3> normals(surface.positions.size(), glm::vec3(0.0f));
+  for (const glm::uvec3& t : surface.triangles) {
+    const glm::vec3 n = triangleAreaVector(surface.positions[t.x], surface.positions[t.y], surface.positions[t.z]);
+    normals[t.x] += n, normals[t.y] += n, normals[t.z] += n;
+  }
+  for (glm::vec3& n : normals) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0.0f, 0.0f, 1.0f);
+  return normals;
 }
 
 Mesh asMesh(const TriangleSoup& soup) {
@@ -269,14 +280,19 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
                         PreparedTarget& out, double& spacing) {
   out.proxyHoldsData = false;
   double wrapReach = 0.0;  // a cloud's wrap is already its surface: the fit is not moved off it
-  // A large cloud is reconstructed from an even subsample: every k-th point.
+  // A large cloud is reconstructed from a random subsample (deterministic): a file's point order
+  // follows its scanner or its mesh, and every k-th point would not be spread evenly.
   std::vector<glm::vec3> sample;
   std::vector<glm::vec3> sampleNormals;
-  const std::size_t stride = (points.size() + kMaxReconstructionPoints - 1) / kMaxReconstructionPoints;
-  for (std::size_t i = 0; i < points.size(); i += std::max<std::size_t>(stride, 1)) {
+  const bool subsample = points.size() > kMaxReconstructionPoints;
+  const double keep = subsample ? double(kReconstructionSample) / double(points.size()) : 1.0;
+  Random random(kReconstructionSampleSeed);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (subsample && random.uniform() >= keep) continue;
     sample.push_back(points[i]);
     if (!givenNormals.empty()) sampleNormals.push_back(givenNormals[i]);
   }
+  const double stride = 1.0 / keep;
 
   StepTimer outlierStep(out.steps, "sample_outliers");
   const std::vector<std::uint32_t> inliers = inlierIndices(sample, kOutlierSpacings);
@@ -291,7 +307,7 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
 
   spacing = averageSpacing(clean);
   // The subsample's spacing grows with the square root of the stride (points spread over a surface).
-  out.dataSpacing = spacing / std::sqrt(double(std::max<std::size_t>(stride, 1)));
+  out.dataSpacing = spacing / std::sqrt(stride);
   if (cleanNormals.empty()) {
     StepTimer normalStep(out.steps, "estimate_normals");
     EstimatedNormals estimated = estimateNormals(clean);
@@ -459,23 +475,28 @@ PreparedTarget prepareTarget(const Mesh& target, const std::string& label) {
   }
 
   if (out.proxy.triangles.size() > kMaxProxyTriangles) {
+    // A proxy this large is made anew, coarser, as a point cloud's is: from a random subsample of
+    // its vertices with their normals (a Poisson surface; a wrap if that fails), in a scratch
+    // preparation whose steps are listed after this one. The data keeps every triangle.
     StepTimer step(out.steps, "simplify");
-    TriangleSoup coarse = simplifySurface(out.proxy, kSimplifiedProxyTriangles);
     step.counts()["triangles_before"] = out.proxy.triangles.size();
-    const bool accepted = acceptable(coarse, step.counts());
-    step.counts()["accepted"] = accepted;
+    const std::vector<glm::vec3> normals = vertexNormals(out.proxy);
     step.close();
-    if (accepted) {
-      out.proxy = std::move(coarse);
-      out.proxyOnData.clear();
-      out.simplified = true;
-      out.proxyHoldsData = false;
-      if (!out.isPointCloud()) out.snapReach = std::max(out.snapReach, kSimplifiedSnapReachShare * diagonal);
+    PreparedTarget scratch;
+    double spacing = 0.0;
+    out.proxy = cloudProxy(out.proxy.positions, normals, diagonal, scratch, spacing);
+    for (PreparationStep& s : scratch.steps) {
+      s.name = "simplified_" + s.name;
+      out.steps.push_back(std::move(s));
     }
+    out.simplified = true;
+    out.proxyHoldsData = false;
+    out.proxyOnData.clear();
+    if (!out.isPointCloud()) out.snapReach = std::max(out.snapReach, kSimplifiedSnapReachShare * diagonal);
   }
   if (out.source != ProxySource::Input) orientDataLikeProxy(out, cloudSpacing, part.normals);
   if (out.isPointCloud()) out.supportReach = kCloudSupportSpacings * out.dataSpacing;
-  else if (out.source == ProxySource::Wrapped) out.supportReach = out.snapReach;
+  else if (out.source == ProxySource::Wrapped || out.simplified) out.supportReach = out.snapReach;
   else out.supportReach = kSimplifiedSnapReachShare * diagonal;
   out.seconds = secondsSince(started);
   return out;

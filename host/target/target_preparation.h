@@ -10,7 +10,8 @@
 //  mesh:  drop non-finite and degenerate parts -> repair and orient the soup -> keep the largest
 //         piece and close its holes -> cut handles down to genus 0 -> (else) alpha-wrap everything
 //  cloud: normals estimated and oriented where missing -> Poisson surface -> (else) alpha wrap
-//  then:  simplify a proxy that is too large for the fit; orient the data like the proxy.
+//  then:  a proxy too large for the fit is made anew from a subsample of its vertices (as a
+//         cloud's is); the data is oriented like the proxy.
 #include <nlohmann/json.hpp>
 
 #include <string>
