@@ -31,7 +31,10 @@ file(GLOB SDM_READER_SOURCES CONFIGURE_DEPENDS
      ${SDM_ROOT}/host/io/*.cpp ${SDM_ROOT}/host/io/input/*.cpp ${SDM_ROOT}/host/io/gltf/*.cpp)
 list(APPEND SDM_READER_SOURCES ${SDM_ROOT}/host/mesh/weld.cpp)  # the STL reader welds corners
 add_library(sdm_fuzz_readers STATIC ${SDM_READER_SOURCES} tinygltf_implementation.cpp
-            ${SDM_ROOT}/host/fit/feature_file.cpp ${SDM_ROOT}/host/primitives/primitive_spec.cpp)
+            ${SDM_ROOT}/host/fit/feature_file.cpp ${SDM_ROOT}/host/primitives/primitive_spec.cpp
+            # the spec parser caps a primitive by the vertex count each shape plans
+            ${SDM_ROOT}/host/primitives/cylinder.cpp ${SDM_ROOT}/host/primitives/capsule.cpp
+            ${SDM_ROOT}/host/primitives/box.cpp ${SDM_ROOT}/host/primitives/ring_strips.cpp)
 target_include_directories(sdm_fuzz_readers PUBLIC ${SDM_ROOT}/host ${SDM_TINYGLTF_INCLUDE})
 # tinygltf includes <stb_image.h>; Debian puts it in stb/. Only its implementation file needs it.
 set_source_files_properties(tinygltf_implementation.cpp PROPERTIES INCLUDE_DIRECTORIES ${SDM_STB_INCLUDE})
