@@ -11,9 +11,12 @@ TriangleSoup alphaWrap(const TriangleSoup& soup, double alpha, double offset) {
   std::vector<cgal::Polygon> polygons;
   cgal::toCgalSoup(soup, points, polygons);
   cgal::SurfaceMesh wrap;
+  cgal::reseedCgalRandom();
   if (polygons.empty()) CGAL::alpha_wrap_3(points, alpha, offset, wrap);
   else CGAL::alpha_wrap_3(points, polygons, alpha, offset, wrap);
-  return cgal::toSoup(wrap);
+  TriangleSoup result = cgal::toSoup(wrap);
+  canonicalOrder(result);
+  return result;
 }
 
 }  // namespace sdm

@@ -2,6 +2,7 @@
 // CGAL types shared by the preparation stages that use CGAL (included by their .cpp files only:
 // CGAL's headers are heavy, and its types never cross a module boundary).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 
 #include "target/triangle_soup.h"
@@ -13,6 +14,10 @@ using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 using Polygon = std::vector<std::size_t>;
+
+/// CGAL's default random generator (the surface mesher's initial points, ...) is seeded from the
+/// clock; the preparation reseeds it before each use, so that the same target gives the same proxy.
+inline void reseedCgalRandom() { CGAL::get_default_random() = CGAL::Random(1); }
 
 inline Point toPoint(const glm::vec3& p) { return {p.x, p.y, p.z}; }
 inline glm::vec3 toVec(const Point& p) { return {float(p.x()), float(p.y()), float(p.z())}; }

@@ -3,7 +3,9 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
+#include <tuple>
 
 #include "geometry/triangle_geometry.h"
 
@@ -69,6 +71,26 @@ bool orientOutward(TriangleSoup& closed) {
   if (volume >= 0.0) return false;
   for (glm::uvec3& t : closed.triangles) std::swap(t.y, t.z);
   return true;
+}
+
+void canonicalOrder(TriangleSoup& soup) {
+  std::vector<std::uint32_t> byPosition(soup.positions.size());
+  std::iota(byPosition.begin(), byPosition.end(), 0u);
+  const auto lexicographic = [&](std::uint32_t a, std::uint32_t b) {
+    const glm::vec3 &p = soup.positions[a], &q = soup.positions[b];
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  };
+  std::stable_sort(byPosition.begin(), byPosition.end(), lexicographic);
+  std::vector<std::uint32_t> newIndex(byPosition.size());
+  std::vector<glm::vec3> positions(byPosition.size());
+  for (std::uint32_t i = 0; i < byPosition.size(); ++i) newIndex[byPosition[i]] = i, positions[i] = soup.positions[byPosition[i]];
+  soup.positions = std::move(positions);
+  for (glm::uvec3& t : soup.triangles) {
+    t = {newIndex[t.x], newIndex[t.y], newIndex[t.z]};
+    while (t.x > t.y || t.x > t.z) t = {t.y, t.z, t.x};  // the same triangle, same winding
+  }
+  std::sort(soup.triangles.begin(), soup.triangles.end(),
+            [](const glm::uvec3& a, const glm::uvec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
 }
 
 }  // namespace sdm

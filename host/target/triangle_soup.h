@@ -21,6 +21,11 @@ std::vector<TriangleSoup> splitPieces(const TriangleSoup& soup);
 /// The connected piece of largest area; its share of the area in `areaShare`.
 TriangleSoup largestPiece(const TriangleSoup& soup, double& areaShare);
 
+/// Renumbers vertices by position (lexicographic) and sorts the triangles, each starting at its
+/// smallest index: a surface that CGAL builds in an order depending on memory addresses comes out
+/// the same on every run.
+void canonicalOrder(TriangleSoup& soup);
+
 /// Turns a closed surface's triangles outward if they face in (signed volume below zero).
 /// Returns whether it turned them.
 bool orientOutward(TriangleSoup& closed);

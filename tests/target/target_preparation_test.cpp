@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/errors.h"
 #include "mesh/mesh_report.h"
@@ -280,6 +281,25 @@ TEST_CASE("a point cloud without normals gets them estimated and oriented outwar
   REQUIRE(normals);
   CHECK(normals->counts["unoriented"] == 0);
   for (std::size_t i = 0; i < t.dataPoints.size(); ++i) CHECK(glm::dot(t.dataNormals[i], t.dataPoints[i]) > 0.9f);
+}
+
+TEST_CASE("a cloud's proxy is the same whatever the heap's layout", "[target]") {
+  // CGAL orders some of its handles by address; the preparation must not depend on where the
+  // allocator happens to place them (another backend, another run lays the heap out differently).
+  const Mesh cloud = cloudOf(sphere(4), false);
+  const PreparedTarget first = prepareTarget(cloud, "cloud");
+  for (std::size_t layout = 1; layout <= 4; ++layout) {
+    std::vector<std::unique_ptr<char[]>> kept;  // blocks of scattered sizes, a third freed again
+    for (std::size_t i = 0; i < 2000; ++i) {
+      auto block = std::make_unique<char[]>(16 + (i * 7919 * layout) % (layout * 30000));
+      if ((i + layout) % 3 != 0) kept.push_back(std::move(block));
+    }
+    const PreparedTarget again = prepareTarget(cloud, "cloud");
+    INFO("heap layout " << layout);
+    REQUIRE(again.proxy.positions.size() == first.proxy.positions.size());
+    CHECK(again.proxy.positions == first.proxy.positions);
+    CHECK(again.proxy.triangles == first.proxy.triangles);
+  }
 }
 
 TEST_CASE("outliers of a cloud are left out of the data and counted", "[target]") {
