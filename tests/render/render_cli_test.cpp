@@ -1,6 +1,8 @@
 // `sdm render` through the command line: sizes, colourings, and refusals that leave no file.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "picture_checks.h"
 #include "support/test_support.h"
 
@@ -91,6 +93,33 @@ TEST_CASE("sdm render --color flips shows reversed faces red, and only those", "
   const PixelBox red = run("bad.off");
   CHECK(red.count > 500);
   CHECK(red.y1 < 50);  // front view, z up: the reversed upper half is the top of the picture
+}
+
+TEST_CASE("sdm render --color support shows where the mesh lies over no data", "[render][cli]") {
+  // The target is the octahedron's upper half only: every vertex but the lowest lies on data, so
+  // the picture is dark violet (viridis' low end) above the equator and turns green, then yellow,
+  // towards the bottom.
+  const auto dir = scratchDir("render-support");
+  writeFile(dir / "mesh.off", octahedronOff());
+  writeFile(dir / "upper.off", "OFF\n5 4 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n");
+  const auto png = dir / "support.png";
+  const CommandResult result = runSdm("render " + shellQuote((dir / "mesh.off").string()) + " --target " +
+                                      shellQuote((dir / "upper.off").string()) +
+                                      " --color support --views 1 --size 100 --up z -o " + shellQuote(png.string()));
+  INFO(result.err);
+  REQUIRE(result.exitCode == 0);
+  const Image image = readPng(png);
+  // The view's top and bottom 40 rows: the equator runs across the middle of the 100-pixel view.
+  Image upper(100, 40, glm::vec3(1.0f)), lower(100, 40, glm::vec3(1.0f));
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 100; ++x) upper.set(x, y, image.get(x, y)), lower.set(x, y, image.get(x, y + 60));
+  const auto beyondViolet = [](glm::vec3 c) {  // green or yellow: a bright green channel, not grey
+    return c.y > 0.35f && std::max({c.x, c.y, c.z}) - std::min({c.x, c.y, c.z}) > 0.2f;
+  };
+  const auto drawn = [](glm::vec3 c) { return !isBackground(c); };
+  REQUIRE(pixelsWhere(upper, drawn).count > 300);
+  CHECK(pixelsWhere(upper, beyondViolet).count == 0);
+  CHECK(pixelsWhere(lower, beyondViolet).count > 300);
 }
 
 TEST_CASE("sdm render --up auto stands primitives along z and mesh files along y", "[render][cli]") {
