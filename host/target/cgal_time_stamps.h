@@ -46,7 +46,10 @@ struct TableTimeStamper {
     return stamps;
   }
   /// Forgets the stamps of elements that no longer exist; call when no container of T is alive.
-  static void reset() { table().clear(); }
+  static void reset() {
+    table().clear();
+    table().max_load_factor(0.5f);  // short probe chains: every handle comparison looks up two stamps
+  }
 
   static void initialize_time_stamp(T*) {}
   template <class Counter>
