@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "core/errors.h"
+#include "io/input/read_error.h"
 
 namespace sdm {
 namespace {
@@ -71,7 +72,7 @@ void refuseSpecialFile(const std::filesystem::path& destination, const std::stri
                      : std::filesystem::is_block_file(status)        ? "a device"
                      : std::filesystem::is_socket(status)            ? "a socket"
                                                                      : "not a regular file";
-  throw InputError(destination.string() + ": is " + std::string(what) + ", and sdm writes only regular files" + where);
+  throw InputError(displayPath(destination) + ": is " + std::string(what) + ", and sdm writes only regular files" + where);
 }
 
 }  // namespace
@@ -82,10 +83,10 @@ void checkOutputDestination(const std::filesystem::path& destination, const std:
   const std::filesystem::path folder = destination.parent_path().empty() ? "." : destination.parent_path();
   std::error_code error;
   if (!std::filesystem::is_directory(folder, error))
-    throw InputError(destination.string() + ": the output folder '" + folder.string() + "' " +
+    throw InputError(displayPath(destination) + ": the output folder '" + displayPath(folder) + "' " +
                      (std::filesystem::exists(folder, error) ? "is not a folder" : "does not exist") + where);
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    throw InputError(destination.string() + ": cannot write in the output folder '" + folder.string() + "'" + where);
+    throw InputError(displayPath(destination) + ": cannot write in the output folder '" + displayPath(folder) + "'" + where);
 }
 
 AtomicOutputFile::AtomicOutputFile(std::filesystem::path destination)
@@ -106,7 +107,7 @@ AtomicOutputFile::~AtomicOutputFile() {
 std::ofstream& AtomicOutputFile::stream() {
   if (!stream_.is_open()) {
     stream_.open(temporary_, std::ios::binary | std::ios::trunc);
-    if (!stream_) throw InputError(destination_.string() + ": cannot create output file");
+    if (!stream_) throw InputError(displayPath(destination_) + ": cannot create output file");
   }
   return stream_;
 }
@@ -116,14 +117,14 @@ void AtomicOutputFile::commit() {
     stream_.flush();
     const bool good = static_cast<bool>(stream_);
     stream_.close();
-    if (!good) throw InputError(destination_.string() + ": write failed (disk full?)");
+    if (!good) throw InputError(displayPath(destination_) + ": write failed (disk full?)");
   }
   if (!std::filesystem::exists(temporary_))
-    throw InputError(destination_.string() + ": nothing was written");
+    throw InputError(displayPath(destination_) + ": nothing was written");
   refuseSpecialFile(destination_, "");  // it may have become one while the output was being made
   std::error_code error;
   std::filesystem::rename(temporary_, destination_, error);
-  if (error) throw InputError(destination_.string() + ": cannot move output into place: " + error.message());
+  if (error) throw InputError(displayPath(destination_) + ": cannot move output into place: " + error.message());
   committed_ = true;
 }
 
@@ -149,7 +150,7 @@ bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
 void refuseOverwritingInput(const std::filesystem::path& output, const std::filesystem::path& input) {
   std::error_code error;
   if (std::filesystem::exists(input, error) && sameFile(output, input))
-    throw InputError(output.string() + ": output would overwrite the input; choose another -o");
+    throw InputError(displayPath(output) + ": output would overwrite the input; choose another -o");
 }
 
 }  // namespace sdm

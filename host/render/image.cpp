@@ -8,6 +8,7 @@
 #include <stb/stb_image_write.h>
 
 #include "core/errors.h"
+#include "io/input/read_error.h"
 #include "io/atomic_file.h"
 
 namespace sdm {
@@ -50,14 +51,14 @@ void Image::fill(int x0, int y0, int w, int h, glm::vec3 colour) {
 void requirePngPath(const std::filesystem::path& path, const std::string& option) {
   std::string extension = path.extension().string();
   for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".png") throw InputError(option + " " + path.string() + ": pictures are written as PNG; name the file .png");
+  if (extension != ".png") throw InputError(option + " " + displayPath(path) + ": pictures are written as PNG; name the file .png");
 }
 
 void writePng(const Image& image, const std::filesystem::path& path) {
   AtomicOutputFile file(path);
   const int ok = stbi_write_png_to_func(appendToStream, &file.stream(), image.width, image.height, 3, image.rgb.data(),
                                         image.width * 3);
-  if (!ok) throw InputError(path.string() + ": PNG encoding failed");
+  if (!ok) throw InputError(displayPath(path) + ": PNG encoding failed");
   file.commit();
 }
 

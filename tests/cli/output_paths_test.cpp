@@ -111,4 +111,9 @@ TEST_CASE("a missing output folder is refused before the fit, which then writes 
   expectRefusedIn(dir, "primitive sphere -o missing/s.off", {"(-o)"});
   expectRefusedIn(dir, "render sphere:L1 -o missing/r.png", {"(-o)"});
   expectRefusedIn(dir, "convert " + shellQuote(assetPath("cow.off").string()) + " missing/c.glb", {"(OUT)"});
+  // A name that holds a newline still makes one line: the control character is shown as \n.
+  expectRefusedIn(dir, "fit sphere:L1 sphere:L2 -o " + shellQuote("no\nsuch/out.glb"),
+                  {"no\\nsuch/out.glb: the output folder 'no\\nsuch' does not exist (-o)"});
+  expectRefusedIn(dir, "fit sphere:L1 sphere:L2 -o out.glb --report " + shellQuote("file/r\n.json"),
+                  {"file/r\\n.json: the output folder 'file' is not a folder (--report)"});
 }
