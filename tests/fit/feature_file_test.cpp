@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/errors.h"
+#include "io/io_test_helpers.h"
 #include "support/test_support.h"
 
 using namespace sdm;
@@ -15,15 +16,8 @@ using Catch::Matchers::Equals;
 namespace {
 
 std::string refusal(const std::filesystem::path& path) {
-  try {
-    readFeatureFile(path);
-  } catch (const InputError& error) {
-    const std::string message = error.what();
-    CHECK(message.find('\n') == std::string::npos);
-    return message;
-  }
-  FAIL("no error for " << path);
-  return {};
+  INFO(path);
+  return sdm::test::inputErrorOf([&] { readFeatureFile(path); });
 }
 
 }  // namespace

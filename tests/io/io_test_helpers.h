@@ -21,13 +21,16 @@ inline std::filesystem::path writeScratchFile(const std::filesystem::path& folde
   return path;
 }
 
-/// The message of the InputError that `read` throws; fails the test when it throws nothing.
+/// The message of the InputError that `read` throws, checked to be one line; fails the test when
+/// it throws nothing.
 template <typename Read>
 std::string inputErrorOf(Read&& read) {
   try {
     read();
   } catch (const InputError& error) {
-    return error.what();
+    const std::string message = error.what();
+    CHECK(message.find('\n') == std::string::npos);
+    return message;
   }
   FAIL("expected an InputError, but nothing was thrown");
   return {};

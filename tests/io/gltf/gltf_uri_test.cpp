@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "io/gltf/gltf_test_assets.h"
 #include "io/mesh_io.h"
+#include "io/io_test_helpers.h"
 #include "support/test_support.h"
 
 using namespace sdm;
@@ -54,15 +55,8 @@ std::filesystem::path withUris(const Layout& layout, const std::string& name, co
 }
 
 std::string refusal(const std::filesystem::path& path) {
-  try {
-    readMesh(path);
-  } catch (const InputError& error) {
-    const std::string message = error.what();
-    CHECK(message.find('\n') == std::string::npos);
-    return message;
-  }
-  FAIL("no error for " << path);
-  return {};
+  INFO(path);
+  return sdm::test::inputErrorOf([&] { readMesh(path); });
 }
 
 /// The refusal must name the file and the uri, and nothing about what lies outside.
