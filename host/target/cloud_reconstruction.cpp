@@ -70,8 +70,8 @@ using MesherTriangulation =
 using PoissonFunction = CGAL::Poisson_reconstruction_function<cgal::Kernel>;
 
 // CGAL's poisson_surface_reconstruction_delaunay(), step for step, on the time-stamped
-// triangulation: the implicit function, then its zero set meshed inside a sphere five times the
-// data's radius, with the criteria scaled by the spacing.
+// triangulation: the implicit function, then its zero set meshed inside a sphere of
+// kPoissonSphereRadii data radii, with the criteria scaled by the spacing.
 bool meshPoissonSurface(const std::vector<Entry>& cloud, double spacing, cgal::SurfaceMesh& surface) {
   static_assert(std::is_same_v<PoissonFunction::Triangulation::Triangulation_data_structure, poisson_types::Tds>,
                 "Poisson_reconstruction_function's triangulation is not the one given time stamps");
@@ -81,8 +81,8 @@ bool meshPoissonSurface(const std::vector<Entry>& cloud, double spacing, cgal::S
   cgal::TableTimeStamper<poisson_types::Cell>::reset();
   PoissonFunction function(cloud.begin(), cloud.end(), PointMap(), NormalMap());
   if (!function.compute_implicit_function()) return false;
-  const double radius = 5.0 * std::sqrt(function.bounding_sphere().squared_radius());
-  const double dichotomyError = kPoissonDistanceSpacings * spacing / 1000.0;
+  const double radius = kPoissonSphereRadii * std::sqrt(function.bounding_sphere().squared_radius());
+  const double dichotomyError = kPoissonBisectionFraction * kPoissonDistanceSpacings * spacing;
   const CGAL::Implicit_surface_3<cgal::Kernel, PoissonFunction> implicit(
       function, cgal::Kernel::Sphere_3(function.get_inner_point(), radius * radius), dichotomyError / radius);
   const CGAL::Surface_mesh_default_criteria_3<MesherTriangulation> criteria(

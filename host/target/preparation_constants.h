@@ -12,8 +12,9 @@ inline constexpr unsigned kSpacingNeighbours = 6;
 /// that a small clump of outliers does not vouch for itself.
 inline constexpr unsigned kOutlierNeighbours = 16;
 /// A point whose mean distance to its neighbours exceeds this many average spacings lies off the
-/// sampled surface (measured: 4 keeps all but 0.2 % of a clean scan and drops most outliers spread
-/// through its bounding box).
+/// sampled surface: 4 keeps nearly all of a clean scan (bunny00's 37,706 vertices lose 75, the
+/// `sample_outliers` step of `tools/bench-targets bunny-points`) and drops outliers spread
+/// through its bounding box.
 inline constexpr double kOutlierSpacings = 4.0;
 /// A point farther than this many average spacings from the reconstructed surface is an outlier
 /// of the data (it is not fitted, and coverage does not count it): scan noise stays within about
@@ -27,10 +28,16 @@ inline constexpr unsigned kNormalNeighbours = 18;
 inline constexpr double kPoissonAngleDegrees = 20.0;
 inline constexpr double kPoissonRadiusSpacings = 30.0;
 inline constexpr double kPoissonDistanceSpacings = 0.375;
+/// The Poisson level set is meshed inside a sphere of this many data radii around an inner point,
+/// and its surface points are bisected down to this fraction of the approximation distance
+/// (CGAL's poisson_surface_reconstruction_delaunay: the sphere holds the whole surface, and the
+/// bisection error stays far below the mesh's own distance bound).
+inline constexpr double kPoissonSphereRadii = 5.0;
+inline constexpr double kPoissonBisectionFraction = 1e-3;
 /// Points (count) above which a cloud is subsampled before reconstruction, and the subsample's
 /// size: a proxy needs no more (its surface has a few thousand vertices), and Poisson's time grows
-/// with the count (measured on this project's 2-core machine: 12 s for 58,824 points of a
-/// 1,000,000-point bunny, 3 s for bunny00's 37,706 vertices).
+/// with the count (`tools/bench-targets bunny-points bunny-1m`, docs/results.md: 5.4 s to prepare
+/// bunny00's 37,706 vertices, 7.9 s for a million points through the 20,000-point subsample).
 inline constexpr std::size_t kMaxReconstructionPoints = 40000;
 inline constexpr std::size_t kReconstructionSample = 20000;
 /// Seed of the subsample (a fixed one: the same cloud gives the same proxy).
@@ -62,7 +69,8 @@ inline constexpr double kWrapOffsetShare = 1.0 / 30.0;
 /// of 10,000-40,000 vertices needs no finer one.
 inline constexpr std::size_t kMaxProxyTriangles = 200000;
 /// How far (share of the diagonal) a fit on a simplified proxy may lie from the full data: the
-/// simplifier's error bound, with room for the fit's own distance to the proxy.
+/// coarser proxy's own distance to the data (a Poisson surface through a subsample), with room
+/// for the fit's distance to the proxy.
 inline constexpr double kSimplifiedSnapReachShare = 0.01;
 /// A point within this many average spacings of a cloud's sample has data under it: a sampled
 /// surface has a sample within about one spacing of every point on it.
