@@ -263,22 +263,20 @@ Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPo
   const float unit = prepared.frame ? 1.0f / prepared.frame->scale : 1.0f;
   if (prepared.frame)
     for (glm::vec3& p : mesh.positions) p = backToFile(*prepared.frame, p);
-  std::vector<float> weldedError(weldedPositions.size());
-  tbb::parallel_for(std::size_t(0), weldedPositions.size(), [&](std::size_t v) {
-    weldedError[v] = unit * prepared.target->closest(weldedPositions[v]).distance;
-  });
-  ScalarAttribute error{"_ERROR", std::vector<float>(mesh.vertexCount())};
-  for (std::size_t i = 0; i < mesh.vertexCount(); ++i) error.values[i] = weldedError[prepared.welded.welding.toWelded[i]];
+  // A per-vertex attribute from a distance measured at each welded vertex.
+  const auto perVertex = [&](std::string name, const auto& distance) {
+    std::vector<float> welded(weldedPositions.size());
+    tbb::parallel_for(std::size_t(0), weldedPositions.size(),
+                      [&](std::size_t v) { welded[v] = unit * distance(weldedPositions[v]); });
+    ScalarAttribute attribute{std::move(name), std::vector<float>(mesh.vertexCount())};
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) attribute.values[i] = welded[prepared.welded.welding.toWelded[i]];
+    mesh.scalars.push_back(std::move(attribute));
+  };
   std::erase_if(mesh.scalars, [](const ScalarAttribute& s) { return s.name == "_ERROR" || s.name == "_SUPPORT"; });
-  mesh.scalars.push_back(std::move(error));
+  perVertex("_ERROR", [&](const glm::vec3& p) { return prepared.target->closest(p).distance; });
   if (prepared.data) {
     const DataSupport support(*prepared.dataReference());
-    std::vector<float> weldedSupport(weldedPositions.size());
-    tbb::parallel_for(std::size_t(0), weldedPositions.size(),
-                      [&](std::size_t v) { weldedSupport[v] = unit * support.distance(weldedPositions[v]); });
-    ScalarAttribute distance{"_SUPPORT", std::vector<float>(mesh.vertexCount())};
-    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) distance.values[i] = weldedSupport[prepared.welded.welding.toWelded[i]];
-    mesh.scalars.push_back(std::move(distance));
+    perVertex("_SUPPORT", [&](const glm::vec3& p) { return support.distance(p); });
   }
   return mesh;
 }
