@@ -1,9 +1,10 @@
 #include "eval/face_orientation.h"
 
-#include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+
+#include "fit/face_side.h"
 
 namespace sdm {
 namespace {
@@ -17,13 +18,14 @@ FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, st
   std::vector<FaceState> states(triangles.size(), FaceState::Good);
   tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
     const glm::uvec3 t = triangles[f];
-    const glm::dvec3 a(positions[t.x]), b(positions[t.y]), c(positions[t.z]);
-    if (t.x == t.y || t.y == t.z || t.z == t.x || isDegenerateTriangle(a, b, c)) {
+    if (t.x == t.y || t.y == t.z || t.z == t.x) {
       states[f] = FaceState::Degenerate;
       return;
     }
-    const TargetPoint closest = target.closest(glm::vec3((a + b + c) / 3.0));
-    if (!(glm::dot(glm::cross(b - a, c - a), glm::dvec3(closest.normal)) > 0.0)) states[f] = FaceState::Flipped;
+    const FaceSide side = faceOnTarget(positions[t.x], positions[t.y], positions[t.z], target).side;
+    states[f] = side == FaceSide::Degenerate ? FaceState::Degenerate
+                : side == FaceSide::Flipped  ? FaceState::Flipped
+                                             : FaceState::Good;
   });
   FaceOrientation result;
   for (std::uint32_t f = 0; f < states.size(); ++f) {

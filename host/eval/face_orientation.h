@@ -17,8 +17,8 @@ struct FaceOrientation {
   std::size_t degenerate = 0;          // faces without a usable normal, never counted as flipped
 };
 
-/// Flipped: (b - a) x (c - a) . n <= 0, where n is the target's outward normal at
-/// target.closest(centroid). Parallel over faces.
+/// Each face judged by faceOnTarget (fit/face_side.h), the rule the finish repairs by; a face that
+/// repeats a vertex is degenerate. Parallel over faces.
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                         const TargetSurface& target);
 

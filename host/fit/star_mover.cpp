@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "fit/face_side.h"
 #include "geometry/triangle_intersection.h"
 #include "param/progressive_embedding.h"
 
@@ -18,9 +19,9 @@ using glm::dvec3;
 // about 84 degrees of the target's counts a little, a flipped one at least 1.
 constexpr double kMargin = 0.1;
 
-// Twice the area over the longest edge squared: `sdm eval` calls a face degenerate below 1e-6.
-// Slivers below kThin count as a little bad, so that no move turns a flipped face into one.
-constexpr double kDegenerate = 1e-6, kThin = 1e-3;
+// Twice the area over the longest edge squared: slivers below kThin count as a little bad, so
+// that no move turns a flipped face into a degenerate one.
+constexpr double kThin = 1e-3;
 
 double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::dvec3 da(a), db(b), dc(c);
@@ -29,17 +30,14 @@ double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   return longest > 0.0 ? twiceArea / (longest * longest) : 0.0;
 }
 
-// How badly a face disagrees with the target, as `sdm eval` measures it on float positions;
-// `counted`: whether `sdm eval` counts it as flipped or degenerate (the same test as
-// isFlippedOrDegenerate, on the same closest point).
+// How badly a face disagrees with the target; `counted`: whether faceOnTarget, the rule of
+// `sdm eval`, calls it flipped or degenerate.
 double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, bool& counted) {
+  const FaceOnTarget face = faceOnTarget(a, b, c, target);
+  counted = face.side != FaceSide::Outward;
+  if (face.side == FaceSide::Degenerate) return 1.0 + kMargin;
   const double q = thinness(a, b, c);
-  counted = !(q > kDegenerate);
-  if (counted) return 1.0 + kMargin;
-  const glm::vec3 area = glm::cross(b - a, c - a);
-  const TargetPoint closest = target.closest((a + b + c) / 3.0f);
-  counted = !(glm::dot(area, closest.normal) > 0.0f);
-  const double cosine = double(glm::dot(glm::normalize(area), closest.normal));
+  const double cosine = glm::dot(glm::normalize(face.areaVector), glm::dvec3(face.closest.normal));
   const double sliver = q < kThin ? 0.5 * (kThin - q) / kThin : 0.0;
   return sliver + (cosine > 0.0 ? std::max(0.0, kMargin - cosine) : 1.0 + kMargin - cosine);
 }
