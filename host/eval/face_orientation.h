@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "eval/data_support.h"
 #include "fit/target_surface.h"
 #include "geometry/triangle_geometry.h"
 
@@ -21,5 +22,12 @@ struct FaceOrientation {
 /// repeats a vertex is degenerate. Parallel over faces.
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                         const TargetSurface& target);
+
+/// The faces a fit's report calls flipped. Without `reference`, as above. With a prepared target's
+/// data (`target` is then its proxy): a face over data is judged against the data's normal, one
+/// elsewhere against the proxy's; a proxy that holds the data, and a point cloud's proxy, judge
+/// every face (docs/metrics.md).
+FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                                        const TargetSurface& target, const DataReference* reference);
 
 }  // namespace sdm

@@ -90,27 +90,7 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   report.measuredAgainstData = data != nullptr;
   const std::optional<DataSupport> support = reference ? std::optional<DataSupport>(std::in_place, *reference) : std::nullopt;
 
-  FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target);
-  if (support && !data->isPointCloud() && reference->proxyOnData.empty()) {
-    // Over data, a face is judged against the data's normal; elsewhere against the proxy's. A
-    // proxy that holds the data (its data triangles labelled) has the data's own orientation
-    // there, with normals that do not end at the data's borders: it judges everywhere. A point
-    // cloud's orientation is its proxy's (its normals are turned to agree with it), and a face's
-    // nearest sample may lie on another sheet of a thin part: a cloud is judged by its proxy.
-    const FaceOrientation againstData = classifyFaceOrientation(positions, triangles, *data);
-    std::vector<std::uint8_t> flippedOnProxy(triangles.size(), 0), flippedOnData(triangles.size(), 0);
-    for (std::uint32_t f : orientation.flipped) flippedOnProxy[f] = 1;
-    for (std::uint32_t f : againstData.flipped) flippedOnData[f] = 1;
-    std::vector<std::uint8_t> flipped(triangles.size(), 0);
-    tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
-      const glm::uvec3 t = triangles[f];
-      const glm::vec3 centroid = (positions[t.x] + positions[t.y] + positions[t.z]) / 3.0f;
-      flipped[f] = support->over(centroid) ? flippedOnData[f] : flippedOnProxy[f];
-    });
-    orientation.flipped.clear();
-    for (std::uint32_t f = 0; f < triangles.size(); ++f)
-      if (flipped[f]) orientation.flipped.push_back(f);
-  }
+  FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target, reference);
   report.flippedFaces = orientation.flipped.size();
   report.flippedFaceList = std::move(orientation.flipped);
   report.degenerateFaces = orientation.degenerate;

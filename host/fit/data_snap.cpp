@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "geometry/triangle_geometry.h"
@@ -13,9 +14,12 @@ namespace {
 // A vertex moves onto the data only where the data's normal is within 60 degrees of the proxy's:
 // a wrap passes near data that faces elsewhere (the far wall of a crack, a piece inside).
 constexpr float kSnapMinNormalCosine = 0.5f;
-// Rounds of moving back the vertices of turned faces: each round settles the faces around the
-// last round's, and a face's vertices all back where they were cannot stay turned.
+// Rounds of moving back the vertices of turned or bad faces: each round settles the faces around
+// the last round's, and a face's vertices all back where they were cannot stay turned.
 constexpr std::size_t kSnapMaxRounds = 16;
+// Faces (count) still bad after the snap whose vertices try the data anyway: each try evaluates
+// the whole mesh once, and a fit that leaves more has a problem no vertex move mends.
+constexpr std::size_t kSnapMaxMendedFaces = 32;
 
 // True when the face has turned against or collapsed from its orientation before the snap.
 bool spoiled(const glm::vec3& before, std::span<const glm::vec3> p, const glm::uvec3& t) {
@@ -27,7 +31,8 @@ bool spoiled(const glm::vec3& before, std::span<const glm::vec3> p, const glm::u
 }  // namespace
 
 SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::uvec3> triangles, const TargetSurface& proxy,
-                        const TargetSurface& data, float reach, std::span<const std::uint8_t> fixed) {
+                        const TargetSurface& data, float reach, std::span<const std::uint8_t> fixed,
+                        const BadFaces& badFaces) {
   const auto started = std::chrono::steady_clock::now();
   SnapResult result;
   const std::vector<glm::vec3> before = positions;
@@ -38,6 +43,8 @@ SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::
     normalBefore[f] = triangleAreaVector(before[t.x], before[t.y], before[t.z]);
     goodBefore[f] = !isDegenerateTriangle(glm::dvec3(before[t.x]), glm::dvec3(before[t.y]), glm::dvec3(before[t.z]));
   });
+  std::vector<std::uint8_t> badBefore(triangles.size(), 0);
+  for (std::uint32_t f : badFaces(before)) badBefore[f] = 1;
   std::vector<std::uint8_t> moved(positions.size(), 0);
   tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t v) {
     if (!fixed.empty() && fixed[v]) return;
@@ -51,16 +58,55 @@ SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::
   for (; result.rounds < kSnapMaxRounds; ++result.rounds) {
     std::vector<std::uint8_t> revert(positions.size(), 0);
     bool any = false;
-    for (std::size_t f = 0; f < triangles.size(); ++f) {
+    auto moveBack = [&](std::uint32_t f) {
       const glm::uvec3 t = triangles[f];
-      if (!goodBefore[f] || !(moved[t.x] || moved[t.y] || moved[t.z])) continue;
-      if (!spoiled(normalBefore[f], positions, t)) continue;
+      if (!(moved[t.x] || moved[t.y] || moved[t.z])) return;
       for (int k = 0; k < 3; ++k) revert[t[k]] = moved[t[k]];
       any = true;
-    }
+    };
+    for (std::uint32_t f = 0; f < triangles.size(); ++f)
+      if (goodBefore[f] && spoiled(normalBefore[f], positions, triangles[f])) moveBack(f);
+    // The faces' local check passed everywhere: the report's own rule, which also sees crossings.
+    if (!any)
+      for (std::uint32_t f : badFaces(positions))
+        if (!badBefore[f]) moveBack(f);
     if (!any) break;
     for (std::size_t v = 0; v < positions.size(); ++v)
       if (revert[v]) positions[v] = before[v], moved[v] = 0, ++result.reverted;
+  }
+  if (result.rounds == kSnapMaxRounds) {
+    // Not settled: the snap is undone rather than left with bad faces it made.
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      if (moved[v]) positions[v] = before[v], moved[v] = 0, ++result.reverted;
+    result.undone = true;
+  }
+  if (!result.undone) {
+    // Faces left bad against the data (a wrap bridging a concavity passes data that faces
+    // elsewhere): their vertices try the data's closest point whatever its normal, and keep it
+    // when every face bad then was bad before, and fewer are.
+    std::vector<std::uint32_t> bad = badFaces(positions);
+    const std::vector<std::uint32_t> tried(bad.begin(), bad.begin() + std::ptrdiff_t(std::min(bad.size(), kSnapMaxMendedFaces)));
+    for (std::uint32_t f : tried) {
+      if (!std::binary_search(bad.begin(), bad.end(), f)) continue;
+      std::vector<std::pair<std::uint32_t, glm::vec3>> saved;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = triangles[f][k];
+        if (moved[v] || (!fixed.empty() && fixed[v])) continue;
+        const TargetPoint onData = data.closest(positions[v]);
+        if (!(onData.distance <= reach)) continue;
+        saved.emplace_back(v, positions[v]);
+        positions[v] = onData.point;
+      }
+      if (saved.empty()) continue;
+      std::vector<std::uint32_t> now = badFaces(positions);
+      if (now.size() < bad.size() && std::includes(bad.begin(), bad.end(), now.begin(), now.end())) {
+        for (const auto& [v, p] : saved) moved[v] = 1;
+        result.mended += bad.size() - now.size();
+        bad = std::move(now);
+      } else {
+        for (const auto& [v, p] : saved) positions[v] = p;
+      }
+    }
   }
   for (std::uint8_t m : moved) result.moved += m;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -9,9 +9,12 @@
 
 #include "core/errors.h"
 #include "eval/data_support.h"
+#include "eval/face_orientation.h"
 #include "fit/data_snap.h"
 #include "fit/feature_file.h"
+#include "geometry/self_intersection.h"
 #include "geometry/triangle_geometry.h"
+#include "geometry/triangle_scene.h"
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
 #include "primitives/primitives.h"
@@ -249,10 +252,25 @@ nlohmann::json moveOntoData(const PreparedFit& prepared, std::vector<glm::vec3>&
   if (!prepared.data || !(prepared.snapReach > 0.0f)) return nullptr;
   std::vector<std::uint8_t> fixed(positions.size(), 0);
   for (const ResolvedFeature& f : prepared.problem.features) fixed[f.vertex] = 1;
-  const SnapResult snap = snapOntoData(positions, prepared.problem.triangles, *prepared.target, *prepared.data,
-                                       prepared.snapReach, fixed);
+  const std::optional<DataReference> reference = prepared.dataReference();
+  const std::span<const glm::uvec3> triangles = prepared.problem.triangles;
+  const BadFaces badFaces = [&](std::span<const glm::vec3> at) {
+    const FaceOrientation orientation = classifyFaceOrientation(at, triangles, *prepared.target, &*reference);
+    std::vector<std::uint8_t> bad(triangles.size(), 0);
+    for (std::uint32_t f : orientation.flipped) bad[f] = 1;
+    for (std::uint32_t f = 0; f < triangles.size(); ++f) {
+      const glm::uvec3 t = triangles[f];
+      if (isDegenerateTriangle(glm::dvec3(at[t.x]), glm::dvec3(at[t.y]), glm::dvec3(at[t.z]))) bad[f] = 1;
+    }
+    for (const FacePair& pair : findSelfIntersections(TriangleScene(at, triangles))) bad[pair.first] = bad[pair.second] = 1;
+    std::vector<std::uint32_t> list;
+    for (std::uint32_t f = 0; f < triangles.size(); ++f)
+      if (bad[f]) list.push_back(f);
+    return list;
+  };
+  const SnapResult snap = snapOntoData(positions, triangles, *prepared.target, *prepared.data, prepared.snapReach, fixed, badFaces);
   return {{"reach", prepared.snapReach}, {"moved", snap.moved}, {"moved_back", snap.reverted}, {"rounds", snap.rounds},
-          {"seconds", snap.seconds}};
+          {"undone", snap.undone}, {"faces_mended", snap.mended}, {"seconds", snap.seconds}};
 }
 
 Mesh fittedMesh(const PreparedFit& prepared, std::span<const glm::vec3> weldedPositions) {

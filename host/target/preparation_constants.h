@@ -58,7 +58,7 @@ inline constexpr std::size_t kMaxHandleCutVertices = 30000;
 inline constexpr std::size_t kHandleCutBasePoints = 64;
 /// Alpha of the wraps tried, as the target's diagonal divided by these, finest first: the finest
 /// that gives one genus-0 piece is kept.
-inline constexpr std::array<double, 5> kWrapAlphaDivisors{60.0, 40.0, 30.0, 20.0, 15.0};
+inline constexpr std::array<double, 6> kWrapAlphaDivisors{120.0, 60.0, 40.0, 30.0, 20.0, 15.0};
 /// Share of the data points that may lie farther than alpha outside the largest piece of a wrap
 /// (the pieces around stray fragments are dropped with them).
 inline constexpr double kMaxUncoveredShare = 0.005;
