@@ -33,6 +33,8 @@ class DataSupport {
   /// open border beyond which `p` lies.
   bool over(const glm::vec3& p) const;
 
+  const DataReference& reference() const { return reference_; }
+
  private:
   bool onBorder(const TargetPoint& hit) const;
 

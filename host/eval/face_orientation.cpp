@@ -42,9 +42,11 @@ FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, st
 }
 
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                        const TargetSurface& target, const DataReference* reference) {
+                                        const TargetSurface& target, const DataSupport* support) {
   FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target);
-  if (!reference || reference->data.isPointCloud() || !reference->proxyOnData.empty()) return orientation;
+  if (!support) return orientation;
+  const DataReference& reference = support->reference();
+  if (reference.data.isPointCloud() || !reference.proxyOnData.empty()) return orientation;
   // Over data, a face is judged against the data's normal; elsewhere against the proxy's. A proxy
   // that holds the data (its data triangles labelled) has the data's own orientation there, with
   // normals that do not end at the data's borders: it judges everywhere. A point cloud's
@@ -52,8 +54,7 @@ FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, st
   // sample may lie on another sheet of a thin part: a cloud is judged by its proxy. So is a face
   // whose corners lie over data sheets facing opposite ways: it spans a slit (a mouth, a crack
   // the proxy bridges), and no normal of it can agree with both.
-  const DataSupport support(*reference);
-  const FaceOrientation againstData = classifyFaceOrientation(positions, triangles, reference->data);
+  const FaceOrientation againstData = classifyFaceOrientation(positions, triangles, reference.data);
   std::vector<std::uint8_t> flippedOnProxy(triangles.size(), 0), flippedOnData(triangles.size(), 0);
   for (std::uint32_t f : orientation.flipped) flippedOnProxy[f] = 1;
   for (std::uint32_t f : againstData.flipped) flippedOnData[f] = 1;
@@ -61,12 +62,12 @@ FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, st
   tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
     const glm::uvec3 t = triangles[f];
     const glm::vec3 centroid = (positions[t.x] + positions[t.y] + positions[t.z]) / 3.0f;
-    if (!support.over(centroid)) {
+    if (!support->over(centroid)) {
       flipped[f] = flippedOnProxy[f];
       return;
     }
     flipped[f] = flippedOnData[f];
-    if (flipped[f] && spansOpposingSheets(positions[t.x], positions[t.y], positions[t.z], reference->data))
+    if (flipped[f] && spansOpposingSheets(positions[t.x], positions[t.y], positions[t.z], reference.data))
       flipped[f] = flippedOnProxy[f];
   });
   orientation.flipped.clear();

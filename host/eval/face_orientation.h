@@ -23,11 +23,11 @@ struct FaceOrientation {
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                         const TargetSurface& target);
 
-/// The faces a fit's report calls flipped. Without `reference`, as above. With a prepared target's
-/// data (`target` is then its proxy): a face over data is judged against the data's normal, one
+/// The faces a fit's report calls flipped. Without `support`, as above. With a prepared target's
+/// data (`target` is then its proxy; `support` tells where the data lies, built once per data): a face over data is judged against the data's normal, one
 /// elsewhere against the proxy's; a proxy that holds the data, and a point cloud's proxy, judge
 /// every face (docs/metrics.md).
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
-                                        const TargetSurface& target, const DataReference* reference);
+                                        const TargetSurface& target, const DataSupport* support);
 
 }  // namespace sdm

@@ -90,7 +90,7 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   report.measuredAgainstData = data != nullptr;
   const std::optional<DataSupport> support = reference ? std::optional<DataSupport>(std::in_place, *reference) : std::nullopt;
 
-  FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target, reference);
+  FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target, support ? &*support : nullptr);
   report.flippedFaces = orientation.flipped.size();
   report.flippedFaceList = std::move(orientation.flipped);
   report.degenerateFaces = orientation.degenerate;

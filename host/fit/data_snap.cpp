@@ -55,6 +55,7 @@ SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::
     positions[v] = onData.point;
     moved[v] = 1;
   });
+  std::vector<std::uint32_t> badNow;  // the last round's bad faces, when it moved nothing back
   for (; result.rounds < kSnapMaxRounds; ++result.rounds) {
     std::vector<std::uint8_t> revert(positions.size(), 0);
     bool any = false;
@@ -67,9 +68,11 @@ SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::
     for (std::uint32_t f = 0; f < triangles.size(); ++f)
       if (goodBefore[f] && spoiled(normalBefore[f], positions, triangles[f])) moveBack(f);
     // The faces' local check passed everywhere: the report's own rule, which also sees crossings.
-    if (!any)
-      for (std::uint32_t f : badFaces(positions))
+    if (!any) {
+      badNow = badFaces(positions);
+      for (std::uint32_t f : badNow)
         if (!badBefore[f]) moveBack(f);
+    }
     if (!any) break;
     for (std::size_t v = 0; v < positions.size(); ++v)
       if (revert[v]) positions[v] = before[v], moved[v] = 0, ++result.reverted;
@@ -84,7 +87,7 @@ SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::
     // Faces left bad against the data (a wrap bridging a concavity passes data that faces
     // elsewhere): their vertices try the data's closest point whatever its normal, and keep it
     // when every face bad then was bad before, and fewer are.
-    std::vector<std::uint32_t> bad = badFaces(positions);
+    std::vector<std::uint32_t> bad = std::move(badNow);
     const std::vector<std::uint32_t> tried(bad.begin(), bad.begin() + std::ptrdiff_t(std::min(bad.size(), kSnapMaxMendedFaces)));
     for (std::uint32_t f : tried) {
       if (!std::binary_search(bad.begin(), bad.end(), f)) continue;

@@ -253,9 +253,10 @@ nlohmann::json moveOntoData(const PreparedFit& prepared, std::vector<glm::vec3>&
   std::vector<std::uint8_t> fixed(positions.size(), 0);
   for (const ResolvedFeature& f : prepared.problem.features) fixed[f.vertex] = 1;
   const std::optional<DataReference> reference = prepared.dataReference();
+  const DataSupport support(*reference);
   const std::span<const glm::uvec3> triangles = prepared.problem.triangles;
   const BadFaces badFaces = [&](std::span<const glm::vec3> at) {
-    const FaceOrientation orientation = classifyFaceOrientation(at, triangles, *prepared.target, &*reference);
+    const FaceOrientation orientation = classifyFaceOrientation(at, triangles, *prepared.target, &support);
     std::vector<std::uint8_t> bad(triangles.size(), 0);
     for (std::uint32_t f : orientation.flipped) bad[f] = 1;
     for (std::uint32_t f = 0; f < triangles.size(); ++f) {
