@@ -1,6 +1,7 @@
 #include "target/cloud_reconstruction.h"
 
 #include <CGAL/compute_average_spacing.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/mst_orient_normals.h>
@@ -15,7 +16,9 @@
 #include <CGAL/property_map.h>
 #include <CGAL/remove_outliers.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <tuple>
 #include <type_traits>
 
@@ -89,7 +92,13 @@ bool meshPoissonSurface(const std::vector<Entry>& cloud, double spacing, cgal::S
       kPoissonAngleDegrees, kPoissonRadiusSpacings * spacing, kPoissonDistanceSpacings * spacing);
   MesherTriangulation triangulation;
   CGAL::Surface_mesh_complex_2_in_triangulation_3<MesherTriangulation> complex(triangulation);
-  CGAL::make_surface_mesh(complex, implicit, criteria, CGAL::Manifold_with_boundary_tag());
+  try {
+    CGAL::make_surface_mesh(complex, implicit, criteria, CGAL::Manifold_with_boundary_tag());
+  } catch (const CGAL::Failure_exception&) {
+    // The mesher meets a point it already inserted on some ill-conditioned implicit functions
+    // (b9.ply with its normals oriented): no surface, and the caller tries another way.
+    return false;
+  }
   if (triangulation.number_of_vertices() == 0) return false;
   CGAL::facets_in_complex_2_to_triangle_mesh(complex, surface);
   return true;
@@ -129,17 +138,27 @@ EstimatedNormals estimateNormals(std::span<const glm::vec3> points) {
   std::vector<Entry> cloud = entries(points);
   const auto parameters = CGAL::parameters::point_map(PointMap()).normal_map(NormalMap());
   CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(cloud, kNormalNeighbours, parameters);
-  const auto firstUnoriented = CGAL::mst_orient_normals(cloud, kNormalNeighbours, parameters);
+  // The spanning tree orients the neighbour graph's piece that holds the highest point, from
+  // there; it runs again on what it left, until every piece is oriented from its own highest
+  // point. The pieces are reported, largest first.
   EstimatedNormals result;
-  result.normals.resize(points.size());
-  result.oriented.assign(points.size(), 1);
-  for (auto it = cloud.begin(); it != cloud.end(); ++it) {
-    const cgal::Vector n = std::get<1>(*it);
-    const double length = std::sqrt(n.squared_length());
-    result.normals[std::get<2>(*it)] = length > 0.0 ? glm::vec3(float(n.x() / length), float(n.y() / length), float(n.z() / length))
-                                                    : glm::vec3(0.0f, 0.0f, 1.0f);
+  for (auto first = cloud.begin(); first != cloud.end();) {
+    std::vector<Entry> rest(first, cloud.end());
+    const auto firstUnoriented = CGAL::mst_orient_normals(rest, kNormalNeighbours, parameters);
+    const std::size_t oriented = std::size_t(std::distance(rest.begin(), firstUnoriented));
+    if (oriented == 0) break;
+    std::copy(rest.begin(), rest.end(), first);
+    result.pieces.push_back(oriented);
+    first += std::ptrdiff_t(oriented);
   }
-  for (auto it = firstUnoriented; it != cloud.end(); ++it) result.oriented[std::get<2>(*it)] = 0, ++result.unoriented;
+  std::sort(result.pieces.begin(), result.pieces.end(), std::greater<>());
+  result.normals.resize(points.size());
+  for (const Entry& e : cloud) {
+    const cgal::Vector n = std::get<1>(e);
+    const double length = std::sqrt(n.squared_length());
+    result.normals[std::get<2>(e)] = length > 0.0 ? glm::vec3(float(n.x() / length), float(n.y() / length), float(n.z() / length))
+                                                  : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
   return result;
 }
 

@@ -24,11 +24,18 @@ std::vector<std::uint32_t> inlierIndices(std::span<const glm::vec3> points, doub
 std::vector<glm::vec3> smoothPoints(std::span<const glm::vec3> points);
 
 struct EstimatedNormals {
-  std::vector<glm::vec3> normals;     // one per point, unit
-  std::vector<std::uint8_t> oriented;  // 1 where the spanning tree reached the point
-  std::size_t unoriented = 0;
+  std::vector<glm::vec3> normals;   // one per point, unit
+  std::vector<std::size_t> pieces;  // points in each piece of the neighbour graph, largest first
+  /// Points outside the largest piece: their orientation does not follow from its.
+  std::size_t outsideLargestPiece() const {
+    std::size_t all = 0;
+    for (std::size_t n : pieces) all += n;
+    return pieces.empty() ? 0 : all - pieces.front();
+  }
 };
 
+/// Jet-fitted normals, each piece of the points' neighbour graph oriented by a spanning tree from
+/// its highest point (its normal there points up).
 EstimatedNormals estimateNormals(std::span<const glm::vec3> points);
 
 /// The Poisson surface of oriented points; empty when the reconstruction fails.

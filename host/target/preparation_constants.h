@@ -42,8 +42,8 @@ inline constexpr std::size_t kMaxReconstructionPoints = 40000;
 inline constexpr std::size_t kReconstructionSample = 20000;
 /// Seed of the subsample (a fixed one: the same cloud gives the same proxy).
 inline constexpr std::uint64_t kReconstructionSampleSeed = 1;
-/// Share of points whose normals the spanning tree may leave unoriented before the cloud counts
-/// as not one closed sheet (several scans, a height field) and is wrapped instead.
+/// Share of points that may lie outside the largest piece of the neighbour graph (whose normals
+/// are oriented apart from it) before the cloud counts as several sheets and is wrapped instead.
 inline constexpr double kMaxUnorientedShare = 0.02;
 /// Share of the surface area below which a piece is left out of the closed surface (a loose bit
 /// of a scan); larger pieces are kept and joined.
@@ -56,6 +56,16 @@ inline constexpr std::size_t kMaxHandleCutVertices = 30000;
 /// Base points (count) from which the shortest cycle around a handle is searched: the shortest
 /// cycle through one of them is at most about two base-point spacings longer than the shortest.
 inline constexpr std::size_t kHandleCutBasePoints = 64;
+/// Cosine within which a point's normal counts as along a cloud's thinnest axis (45.6 degrees):
+/// roofs and ground in an aerial scan, not its walls.
+inline constexpr double kHeightFieldNormalCosine = 0.7;
+/// Share of a cloud's normals along its thinnest axis from which a cloud whose normals cannot be
+/// oriented as one sheet is closed as a height-field slab (b9.ply: 0.95; a closed shape's
+/// normals, spread over the sphere: about 0.3).
+inline constexpr double kMinHeightFieldShare = 0.8;
+/// Depth of a height-field slab's flat bottom below its lowest point, as a share of the
+/// diagonal: thick enough that the template's faces turn the slab's rim without crossing.
+inline constexpr double kSlabDepthShare = 0.05;
 /// Alpha of the wraps tried, as the target's diagonal divided by these, finest first: the finest
 /// that gives one genus-0 piece is kept.
 inline constexpr std::array<double, 6> kWrapAlphaDivisors{120.0, 60.0, 40.0, 30.0, 20.0, 15.0};

@@ -18,6 +18,7 @@
 #include "target/cloud_reconstruction.h"
 #include "target/convex_hull.h"
 #include "target/handle_cutting.h"
+#include "target/height_field.h"
 #include "target/piece_bridging.h"
 #include "target/preparation_constants.h"
 #include "target/soup_repair.h"
@@ -216,6 +217,25 @@ TriangleSoup wrapped(const TriangleSoup& data, double diagonal, std::vector<Prep
   return hull;
 }
 
+// A cloud seen from one side (most normals along its thinnest axis) closed as a slab; nothing
+// when it is not one or the slab is not a closed genus-0 surface.
+std::optional<TriangleSoup> heightFieldProxy(std::span<const glm::vec3> points, std::span<const glm::vec3> normals,
+                                             double diagonal, std::vector<PreparationStep>& steps) {
+  StepTimer step(steps, "height_field");
+  const HeightField field = heightFieldOf(points, normals);
+  step.counts()["along_up_share"] = field.alongUpShare;
+  step.counts()["up"] = {field.up.x, field.up.y, field.up.z};
+  std::optional<TriangleSoup> result;
+  if (field.alongUpShare >= kMinHeightFieldShare) {
+    TriangleSoup slab = heightFieldSlab(points, field, kSlabDepthShare * diagonal);
+    orientOutward(slab);
+    if (!slab.triangles.empty() && acceptable(slab, step.counts())) result = std::move(slab);
+  }
+  step.counts()["accepted"] = result.has_value();
+  step.close();
+  return result;
+}
+
 // The proxy of a mesh target, from its finite part.
 TriangleSoup meshProxy(const TriangleSoup& finite, double diagonal, PreparedTarget& out) {
   StepTimer repairStep(out.steps, "repair");
@@ -312,10 +332,16 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
     StepTimer normalStep(out.steps, "estimate_normals");
     EstimatedNormals estimated = estimateNormals(clean);
     normalStep.counts()["points"] = clean.size();
-    normalStep.counts()["unoriented"] = estimated.unoriented;
+    normalStep.counts()["pieces"] = estimated.pieces.size();
+    normalStep.counts()["outside_largest_piece"] = estimated.outsideLargestPiece();
     normalStep.close();
-    if (double(estimated.unoriented) > kMaxUnorientedShare * double(clean.size()))
+    if (double(estimated.outsideLargestPiece()) > kMaxUnorientedShare * double(clean.size())) {
+      if (std::optional<TriangleSoup> slab = heightFieldProxy(clean, estimated.normals, diagonal, out.steps)) {
+        out.source = ProxySource::HeightField;
+        return std::move(*slab);
+      }
       return wrapped(TriangleSoup{clean, {}}, diagonal, out.steps, out.source, wrapReach);
+    }
     cleanNormals = std::move(estimated.normals);
   }
 
@@ -403,6 +429,7 @@ const char* proxySourceName(ProxySource source) {
     case ProxySource::CutHandles: return "cut_handles";
     case ProxySource::Reconstructed: return "reconstructed";
     case ProxySource::Wrapped: return "wrapped";
+    case ProxySource::HeightField: return "height_field";
   }
   return "?";
 }

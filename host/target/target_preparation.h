@@ -29,6 +29,7 @@ enum class ProxySource {
   CutHandles,     // ... and its handles cut open and closed again
   Reconstructed,  // a Poisson surface through a point cloud
   Wrapped,        // an alpha wrap around the data
+  HeightField,    // a one-sided cloud's triangulation over its ground plane, closed as a slab
 };
 
 const char* proxySourceName(ProxySource source);

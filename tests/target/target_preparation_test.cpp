@@ -8,10 +8,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <tuple>
 
 #include "core/errors.h"
 #include "mesh/mesh_report.h"
 #include "primitives/primitives.h"
+#include "target/cloud_reconstruction.h"
 #include "target/target_preparation.h"
 #include "support/test_meshes.h"
 #include "target/triangle_soup.h"
@@ -279,8 +281,27 @@ TEST_CASE("a point cloud without normals gets them estimated and oriented outwar
   CHECK(t.source == ProxySource::Reconstructed);
   const PreparationStep* normals = step(t, "estimate_normals");
   REQUIRE(normals);
-  CHECK(normals->counts["unoriented"] == 0);
+  CHECK(normals->counts["pieces"] == 1);
+  CHECK(normals->counts["outside_largest_piece"] == 0);
   for (std::size_t i = 0; i < t.dataPoints.size(); ++i) CHECK(glm::dot(t.dataNormals[i], t.dataPoints[i]) > 0.9f);
+}
+
+TEST_CASE("every piece of a cloud gets its normals oriented, from its own highest point", "[target]") {
+  // Two spheres far apart: the spanning tree from the highest point reaches only one of them.
+  const Mesh one = sphere(3);
+  std::vector<glm::vec3> points = one.positions;
+  const glm::vec3 offset(10.0f, 0.0f, -3.0f);
+  for (const glm::vec3& p : one.positions) points.push_back(0.5f * p + offset);
+  const EstimatedNormals estimated = estimateNormals(points);
+  REQUIRE(estimated.pieces.size() == 2);
+  CHECK(estimated.pieces[0] == one.positions.size());
+  CHECK(estimated.outsideLargestPiece() == one.positions.size());
+  std::size_t inward = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const glm::vec3 centre = i < one.positions.size() ? glm::vec3(0.0f) : offset;
+    inward += glm::dot(estimated.normals[i], points[i] - centre) < 0.0f;
+  }
+  CHECK(inward == 0);
 }
 
 TEST_CASE("a cloud's proxy is the same whatever the heap's layout", "[target]") {
@@ -336,4 +357,57 @@ TEST_CASE("targets with nothing to fit are refused in one line", "[target]") {
   Mesh point;
   point.positions.assign(10, glm::vec3(1.0f));
   CHECK(refusal(point) == "bad.ply: has only 1 distinct finite point; a target needs at least 4 (nothing to fit)");
+}
+
+namespace {
+
+// An aerial scan's points without normals: ground on a 0.5 grid over [-10, 10]^2 and a flat roof
+// 3 above it over [-3, 3]^2, with no ground seen under the roof and no wall sampled: the roof's
+// points have no neighbours on the ground.
+Mesh aerialScan() {
+  Mesh cloud;
+  for (int j = -20; j <= 20; ++j)
+    for (int i = -20; i <= 20; ++i) {
+      const float x = 0.5f * float(i), y = 0.5f * float(j);
+      const bool underRoof = std::abs(x) <= 3.0f && std::abs(y) <= 3.0f;
+      cloud.positions.push_back({x, y, underRoof ? 3.0f : 0.0f});
+    }
+  return cloud;
+}
+
+}  // namespace
+
+TEST_CASE("a cloud seen from above is closed as a slab under its own points", "[target]") {
+  const Mesh cloud = aerialScan();
+  const PreparedTarget t = prepareTarget(cloud, "aerial scan");
+  requireGoodProxy(t);
+  CHECK(t.source == ProxySource::HeightField);
+  const PreparationStep* normals = step(t, "estimate_normals");
+  REQUIRE(normals);
+  CHECK(normals->counts["pieces"].get<int>() >= 2);
+  const PreparationStep* field = step(t, "height_field");
+  REQUIRE(field);
+  CHECK(field->counts["accepted"] == true);
+  CHECK(field->counts["along_up_share"].get<double>() > 0.95);
+  // Every point is a vertex of the proxy, and the slab lies under them (the file's +z is up).
+  std::vector<glm::vec3> vertices = t.proxy.positions;
+  auto before = [](const glm::vec3& a, const glm::vec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+  std::sort(vertices.begin(), vertices.end(), before);
+  std::size_t found = 0;
+  for (const glm::vec3& p : cloud.positions) found += std::binary_search(vertices.begin(), vertices.end(), p, before);
+  CHECK(found == cloud.positions.size());
+  float lowest = 1e9f, highest = -1e9f;
+  for (const glm::vec3& p : t.proxy.positions) lowest = std::min(lowest, p.z), highest = std::max(highest, p.z);
+  CHECK(highest == 3.0f);
+  CHECK(lowest < 0.0f);
+}
+
+TEST_CASE("a cloud of closed pieces is not taken for a height field", "[target]") {
+  const PreparedTarget t = prepareTarget(cloudOf(twoSpheres(3.0f), false), "two spheres apart");
+  requireGoodProxy(t);
+  const PreparationStep* field = step(t, "height_field");
+  REQUIRE(field);
+  CHECK(field->counts["accepted"] == false);
+  CHECK(field->counts["along_up_share"].get<double>() < 0.5);
+  CHECK(t.source == ProxySource::Wrapped);
 }
