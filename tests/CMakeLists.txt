@@ -8,6 +8,10 @@ target_link_libraries(sdm_test_main PUBLIC Catch2::Catch2)
 
 file(GLOB SDM_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 
+# Seconds after which CTest stops a test and fails it: a hung test fails instead of stalling CI.
+# The slowest test takes about 30 s in release and several times that under the sanitizers.
+set(SDM_TEST_TIMEOUT_SECONDS 600)
+
 function(sdm_test_module name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   add_executable(${name} ${sources} ${SDM_TEST_SUPPORT_SOURCES})
@@ -25,9 +29,11 @@ function(sdm_test_module name folder)
     # unloaded it at exit ("<unknown module>"), so it would fail every process that opened a
     # device. Leak checking stays on for all the other test binaries; ASan and UBSan stay on here.
     catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/"
-                         PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+                         PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+                                    TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS})
   else()
-    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/")
+    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${folder}/"
+                         PROPERTIES TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS})
   endif()
 endfunction()
 

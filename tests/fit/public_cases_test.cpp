@@ -1,5 +1,5 @@
 // The issue's public cases at full size (docs/results.md has the figures of every case and
-// seed): slower than the rest of tests/fit, tagged [large].
+// seed): slower than the rest of tests/fit, tagged [slow].
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -48,21 +48,21 @@ void checkOnPrimitive(const std::string& cgalName, const std::string& primitive)
 
 }  // namespace
 
-TEST_CASE("sphere level 5 onto bunny00 meets the issue's targets (seed 1)", "[fit][large]") {
+TEST_CASE("sphere level 5 onto bunny00 meets the issue's targets (seed 1)", "[fit][slow]") {
   checkIssueTargets("sphere:L5", "bunny00");
 }
 
-TEST_CASE("sphere level 4 onto the cow meets the issue's targets (seed 1)", "[fit][large]") {
+TEST_CASE("sphere level 4 onto the cow meets the issue's targets (seed 1)", "[fit][slow]") {
   // Seeds 1-6 but 4 meet them all; seed 4 leaves 2 flipped faces and 11 crossing pairs on the
   // tail, where the cow's own surface crosses itself (docs/results.md).
   checkIssueTargets("sphere:L4", "cow");
 }
 
-TEST_CASE("bunny00 onto the sphere meets the issue's targets (seed 1)", "[fit][large]") {
+TEST_CASE("bunny00 onto the sphere meets the issue's targets (seed 1)", "[fit][slow]") {
   checkOnPrimitive("bunny00", "sphere");
 }
 
-TEST_CASE("the cow onto the capped cylinder meets the issue's targets (seed 1)", "[fit][large]") {
+TEST_CASE("the cow onto the capped cylinder meets the issue's targets (seed 1)", "[fit][slow]") {
   // Seeds 1-6 all do since the template's sphere map is made with the relaxation's area weight
   // (docs/fitting.md, step 2); seeds 1, 3 and 4 on the first retry.
   checkOnPrimitive("cow", "cylinder");

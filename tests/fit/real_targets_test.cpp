@@ -1,6 +1,6 @@
 // Real targets end to end (the real-targets issue's cases; docs/results.md has them all): an open
 // scan, a point cloud without normals and a one-sided scan. Each fit is written, read back and
-// measured against the target's data as `sdm eval` measures it. Tagged [large].
+// measured against the target's data as `sdm eval` measures it. Tagged [slow].
 #include <catch2/catch.hpp>
 
 #include <glm/geometric.hpp>
@@ -76,14 +76,14 @@ std::string bunnyPoints() {
 
 }  // namespace
 
-TEST_CASE("sphere level 5 onto CGAL's lion head, an open scan, meets the targets against its data", "[fit][large]") {
+TEST_CASE("sphere level 5 onto CGAL's lion head, an open scan, meets the targets against its data", "[fit][slow]") {
   const Measured m = fitAndReadBack(test::cgalMesh("lion-head").string(), "lion");
   checkTargets(m);
   // The cap over the open neck follows the proxy: those vertices have no data under them.
   CHECK(m.quality.verticesWithoutData > 0);
 }
 
-TEST_CASE("sphere level 5 onto bunny00's vertices, a cloud without normals, meets the targets", "[fit][large]") {
+TEST_CASE("sphere level 5 onto bunny00's vertices, a cloud without normals, meets the targets", "[fit][slow]") {
   const std::string cloud = bunnyPoints();
   const Measured m = fitAndReadBack(cloud, "points");
   checkTargets(m, false);
@@ -96,7 +96,7 @@ TEST_CASE("sphere level 5 onto bunny00's vertices, a cloud without normals, meet
   CHECK(againstMesh.outputToTarget.p95 <= 0.003 * againstMesh.targetDiagonal);
 }
 
-TEST_CASE("sphere level 5 onto one half of bunny00, a one-sided scan, covers its data fold-free", "[fit][large]") {
+TEST_CASE("sphere level 5 onto one half of bunny00, a one-sided scan, covers its data fold-free", "[fit][slow]") {
   Mesh bunny = readMesh(test::cgalMesh("bunny00"));
   float lo = 1e9f, hi = -1e9f;
   for (const glm::vec3& p : bunny.positions) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
