@@ -1,7 +1,6 @@
 #pragma once
 // Helpers shared by the format tests: files written from strings, expected errors, mesh equality.
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -40,14 +39,6 @@ std::string inputErrorOf(Read&& read) {
 template <typename Vec>
 bool sameBits(const std::vector<Vec>& a, const std::vector<Vec>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec)) == 0);
-}
-
-/// Seconds taken by `work`.
-template <typename Work>
-double secondsFor(Work&& work) {
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 /// A copy without its source document, so writers take their generic path.

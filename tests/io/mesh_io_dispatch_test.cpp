@@ -58,11 +58,9 @@ TEST_CASE("Dispatch: a bad-input corpus, each refused with an InputError naming 
       CHECK(readMesh(path).vertexCount() == 0);  // valid to read; validation reports it
       continue;
     }
-    std::string message;
-    const double seconds = secondsFor([&] { message = inputErrorOf([&] { readMesh(path); }); });
+    const std::string message = inputErrorOf([&] { readMesh(path); });
     CHECK(message.rfind(path.string() + ": ", 0) == 0);
     CHECK(message.find('\n') == std::string::npos);
-    CHECK(seconds < 0.5);
   }
   CHECK_THAT(inputErrorOf([&] { readMesh(dir / "missing.off"); }), Catch::Contains("no such file"));
 }

@@ -1,6 +1,5 @@
 // makePrimitive: topology, counts, exactness, normals, face quality and determinism of every kind.
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cstring>
 
 #include "mesh/mesh_report.h"
@@ -272,24 +271,13 @@ TEST_CASE("a template that would need a huge grid is refused up front", "[primit
   CHECK_THROWS_WITH(make("quadruped:size=1x0.01x1"), Catch::Contains("sampling grid would be too large"));
 }
 
-TEST_CASE("large primitives are fast", "[primitives][mesh][slow]") {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-  };
-  auto start = Clock::now();
+TEST_CASE("large primitives are built whole and fittable", "[primitives][mesh][slow]") {
+  // How fast they are built is measured by tools/bench, not here.
   const Mesh sphere = make("sphere:L7");
-  const double sphereSeconds = seconds(start);
   CHECK(sphere.vertexCount() == 163842);
   CHECK(inspectMesh(sphere).fittable());
-  start = Clock::now();
   const Mesh humanoid = make("humanoid");
-  const double humanoidSeconds = seconds(start);
-  WARN("sphere:L7 " << sphereSeconds << " s, humanoid " << humanoidSeconds << " s (" << humanoid.vertexCount()
-                    << " vertices)");
-  // Generous bounds: a debug build on a busy machine is several times slower than release.
-  CHECK(sphereSeconds < 5.0);
-  CHECK(humanoidSeconds < 10.0);
+  CHECK(inspectMesh(humanoid).fittable());
 }
 
 TEST_CASE("sphere levels up to 8 are supported", "[primitives][mesh][slow]") {

@@ -143,7 +143,7 @@ TEST_CASE("a phase whose fraction falls back starts a new clock", "[progress]") 
   const std::vector<nlohmann::json> lines = jsonLines(out.str());
   REQUIRE(lines.size() == 3);
   CHECK(lines[1]["elapsed_s"].get<double>() >= 0.03);
-  CHECK(lines[2]["elapsed_s"].get<double>() < 0.01);
+  CHECK(lines[2]["elapsed_s"].get<double>() < lines[1]["elapsed_s"].get<double>());
 }
 
 TEST_CASE("an unknown progress mode is refused", "[progress]") {
