@@ -15,7 +15,6 @@
 #include "fit/coverage_repair.h"
 #include "fit/flip_repair.h"
 #include "fit/local_refinement.h"
-#include "fit/surface_untangler.h"
 #include "param/lifted_relaxation.h"
 #include "param/progressive_embedding.h"
 #include "param/sphere_learning.h"
@@ -252,7 +251,6 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     started = Clock::now();
     LiftedRelaxOptions relax;
     relax.lambda = options.lambda;
-    relax.pull = options.pull;
     // In rounds, so that the reference sizes follow the faces as they move over the target.
     constexpr int kRound = 5;
     LiftedRelaxResult relaxed;
@@ -404,15 +402,11 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   result.report["attempts"] = {{"bad_faces", attempts}, {"retries", options.retries}};
   const LiftedMesh& mesh = best.mesh;
   const std::vector<std::uint8_t>& pinned = best.pinned;
-  const ReferenceShapes& reference = best.reference;
 
   result.positions.resize(n);
-  std::vector<std::uint32_t> hints(n);
-  for (std::size_t v = 0; v < n; ++v) result.positions[v] = glm::vec3(mesh.surface[v]), hints[v] = mesh.at[v].face;
-  std::vector<std::uint8_t> fixed(n, 0);
+  for (std::size_t v = 0; v < n; ++v) result.positions[v] = glm::vec3(mesh.surface[v]);
   std::size_t forced = 0;
   for (const FinishFeature& f : features) {
-    fixed[f.vertex] = 1;
     if (pinned[f.vertex]) continue;
     // Constraints come first: a feature that could not be placed without turning a face over
     // is put on its point anyway (the report counts these).
@@ -420,18 +414,6 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     ++forced;
   }
   result.report["features_forced"] = forced;
-  if (options.surfaceSweeps > 0) {
-    // Last, local repairs on the target itself: the lift is one-to-one, but a face much larger
-    // than the surface's curvature there can still come out as a sliver or facing the wrong way.
-    started = Clock::now();
-    UntangleOptions untangle;
-    untangle.maxSweeps = options.surfaceSweeps;
-    untangle.relaxSweeps = options.surfaceSweeps / 2;
-    const UntangleResult repaired =
-        untangleOnSurface(topology, triangles, target, reference, fixed, result.positions, hints, untangle, progress);
-    result.report["surface"] = {{"sweeps", repaired.sweeps}, {"inverted_before", repaired.invertedBefore},
-                                {"inverted_after", repaired.invertedAfter}, {"seconds", repaired.seconds}};
-  }
   // On a primitive, the exact surface (the lift lies on its tessellation).
   if (target.isExact())
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { result.positions[v] = target.closest(result.positions[v]).point; });

@@ -52,9 +52,7 @@ struct FinishOptions {
   std::span<const double> selectionWeights;  // per control point (uniform or eq. 19)
   int sweeps = 20;           // relaxation sweeps on the target afterwards
   int pullSweeps = 0;        // the pull toward the 3D learning's correspondences fades over these
-  double pull = 1.0;
   double lambda = 1.0;
-  int surfaceSweeps = 0;     // local repairs on the target at the end (0: none)
   int flipRepairRounds = 40; // passes over the vertices of faces still flipped or intersecting after the lift (0: none); it stops early once a pass moves nothing
   int refinePasses = 6;      // local refinements around faces the flip repair leaves bad (0: none)
   int coverageRepairRounds = 10;  // passes over the vertices around parts of the target left uncovered (0: none)
