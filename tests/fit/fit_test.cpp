@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fit/fit_support.h"
+#include "io/mesh_io.h"
 #include "primitives/primitives.h"
 #include "support/test_support.h"
 
@@ -28,8 +29,13 @@ TEST_CASE("sphere level 3 onto an ellipsoid: fold-free and on the surface", "[fi
   CHECK(run.quality.degenerateFaces == 0);
   CHECK(run.quality.coverage >= 0.995);
   CHECK(offSurface(run) < 1e-5);
-  // The face list is the template's.
-  CHECK(run.prepared.problem.triangles == run.prepared.welded.triangles);
+  // The written file, read back, has the template's face list (the template built anew here).
+  const auto path = test::scratchDir("fit-face-list") / "fit.glb";
+  writeMesh(fittedMesh(run.prepared, run.outcome.positions), path);
+  const Mesh written = readMesh(path);
+  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
+  CHECK(written.triangles == sphere.triangles);
+  CHECK(written.vertexCount() == sphere.vertexCount());
 }
 
 TEST_CASE("sphere level 3 onto CGAL's blobby: fold-free, covering, close", "[fit]") {
