@@ -12,7 +12,7 @@
 #include "eval/data_support.h"
 #include "pipeline/fit_job.h"
 #include "eval/quality.h"
-#include "fit/foldover.h"
+#include "eval/face_orientation.h"
 #include "fit/target_surface.h"
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
@@ -21,7 +21,6 @@
 #include "option_ranges.h"
 #include "output_checks.h"
 #include "primitives/primitives.h"
-#include "render/colour_map.h"
 #include "render/colour_map.h"
 #include "render/error_colouring.h"
 #include "render/figure.h"
@@ -81,11 +80,17 @@ Mesh readSubject(const std::string& input) {
 
 struct LoadedTarget {
   Mesh mesh;  // drawn as the ghost (no triangles for a point cloud)
-  std::unique_ptr<TargetSurface> surface;  // only when a colouring measures against it
+  std::unique_ptr<TargetSurface> primitive;  // a primitive's exact surface, when measured against
+  std::optional<sdm::LoadedTarget> prepared;  // a target file, prepared as `sdm fit` prepares it
+
+  /// The surface a fit moves on: the primitive, or the file's proxy.
+  const TargetSurface& surface() const { return prepared ? *prepared->proxy : *primitive; }
+  /// What distances are measured against: a prepared target's data where it has its own.
+  const TargetSurface& measured() const { return prepared && prepared->data ? *prepared->data : surface(); }
 };
 
-// A primitive spec, a point cloud with normals, or a mesh file, as `sdm fit` and `sdm eval` take
-// them. Only a target that is measured against must be fit-able; a ghost may be any mesh.
+// A primitive spec or any target file `sdm fit` takes (open, holed, dirty meshes, point clouds),
+// prepared only when a colouring measures against it; a ghost may be any mesh.
 LoadedTarget loadTarget(const std::string& input, bool measured) {
   LoadedTarget target;
   if (isPrimitiveInput(input)) {
@@ -93,29 +98,14 @@ LoadedTarget loadTarget(const std::string& input, bool measured) {
     target.mesh = makePrimitive(spec);
     if (measured) {
       const WeldedMesh welded = weld(target.mesh);
-      target.surface = std::make_unique<TargetSurface>(welded.positions, welded.triangles, makeAnalyticSurface(spec));
+      target.primitive = std::make_unique<TargetSurface>(welded.positions, welded.triangles, makeAnalyticSurface(spec));
     }
     return target;
   }
   target.mesh = readMesh(input);
-  const Mesh& mesh = target.mesh;
-  const MeshReport report = inspectMesh(mesh);
+  const MeshReport report = inspectMesh(target.mesh);
   if (report.nonFiniteCoordinates > 0) throw InputError(firstProblemLine(report, input));
-  if (!measured) return target;
-  if (mesh.triangles.empty()) {
-    if (mesh.normals.size() != mesh.vertexCount() || mesh.vertexCount() < 4)
-      throw InputError(input + ": a point-cloud target needs at least 4 points, each with a normal (nx ny nz)");
-    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
-      const glm::vec3 n = mesh.normals[i];
-      if (!std::isfinite(n.x + n.y + n.z) || (n.x == 0 && n.y == 0 && n.z == 0))
-        throw InputError(input + ": point " + std::to_string(i) + " has no usable normal");
-    }
-    target.surface = std::make_unique<TargetSurface>(mesh.positions, mesh.normals);
-    return target;
-  }
-  if (!report.fittable()) throw InputError(firstProblemLine(report, input));
-  const WeldedMesh welded = weld(mesh);
-  target.surface = std::make_unique<TargetSurface>(welded.positions, welded.triangles);
+  if (measured) target.prepared = sdm::loadTarget(target.mesh, input, 0, 1);
   return target;
 }
 
@@ -155,15 +145,15 @@ void run(const RenderOptions& o) {
   std::optional<ErrorColouring> error;
   if (colouring == Colouring::Error) {
     // Measured inside the faces too: a web between two limbs has its corners on the target.
-    const TargetSurface& surface = *target->surface;
+    const TargetSurface& surface = target->measured();
     error = colourByError(mesh.positions, mesh.triangles,
                           [&](std::span<const glm::vec3> points) { return vertexDistances(points, surface); }, o.errorMax);
     subject = error->renderMesh();
     legend = colourBarLegend(width, textScale, error->scale, errorLegendTitle(error->largest, surface.diagonal()));
   } else if (colouring == Colouring::Labels) {
-    const std::vector<float> distances = vertexDistances(mesh.positions, *target->surface);
+    const std::vector<float> distances = vertexDistances(mesh.positions, target->surface());
     std::size_t anchors = 0;
-    colours = labelColours(distances, kAnchorFraction * target->surface->diagonal(), &anchors);
+    colours = labelColours(distances, kAnchorFraction * target->surface().diagonal(), &anchors);
     subject.vertexColours = colours;
     subject.shading = 0.3f;
     legend = swatchLegend(width, textScale,
@@ -192,7 +182,11 @@ void run(const RenderOptions& o) {
     subject.shading = 0.3f;
     legend = colourBarLegend(width, textScale, scale, supportLegendTitle(largest, 0.0f));
   } else if (colouring == Colouring::Flips) {
-    const std::vector<std::uint32_t> list = flippedFaces(mesh.triangles, mesh.positions, *target->surface);
+    // The rule of `sdm eval` and of the fit's report: against the data where there is data.
+    const std::optional<DataReference> reference = target->prepared ? target->prepared->dataReference() : std::nullopt;
+    const std::optional<DataSupport> support = reference ? std::optional<DataSupport>(std::in_place, *reference) : std::nullopt;
+    const std::vector<std::uint32_t> list =
+        classifyFaceOrientation(mesh.positions, mesh.triangles, target->surface(), support ? &*support : nullptr).flipped;
     flipped.assign(mesh.triangles.size(), 0);
     for (std::uint32_t f : list) flipped[f] = 1;
     subject.redFaces = flipped;
