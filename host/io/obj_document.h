@@ -32,6 +32,21 @@ struct ObjDocument final : SourceDocument {
   /// new normals a `vn` line gets.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> normalUses;
   PolygonList polygons;  // the `f` lines' vertex indices (0-based), in file and corner order
+
+  /// Where a vertex's corners carry different texture coordinates or normals (seams), the mesh
+  /// has one vertex per distinct corner, as glTF exporters split them; empty when it does not.
+  struct Split {
+    std::vector<std::uint32_t> fileVertex;       // per mesh vertex: its `v` line
+    std::vector<std::uint32_t> firstMeshVertex;  // per `v` line: its first mesh vertex
+    PolygonList polygons;                        // the `f` lines over mesh vertices
+  } split;
+  bool isSplit() const { return !split.fileVertex.empty(); }
 };
+
+/// The mesh vertex that stands for a file's vertex (its `v` line, 0-based): the same index unless
+/// the mesh was split at seams. `fileVertex` must be below fileVertexCount(mesh).
+std::uint32_t meshVertexOfFileVertex(const Mesh& mesh, std::uint32_t fileVertex);
+/// The file's vertex count (of `v` lines for an OBJ, else the mesh's).
+std::size_t fileVertexCount(const Mesh& mesh);
 
 }  // namespace sdm

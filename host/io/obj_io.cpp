@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 
 #include "io/color_space.h"
 #include "io/input/file_bytes.h"
@@ -35,7 +36,11 @@ class CornerAttribute {
     used_ = true;
   }
   /// A corner without this attribute: the mesh cannot have it per vertex.
-  void missing() { inconsistent_ = true; }
+  void missing() { inconsistent_ = true, incomplete_ = true; }
+
+  /// Every corner has the attribute, but some vertex's corners differ: split the vertex.
+  bool seams() const { return used_ && inconsistent_ && !incomplete_; }
+  bool complete() const { return used_ && !incomplete_; }
 
   /// One value per vertex (zero for vertices no face uses), or empty.
   std::vector<T> perVertex(std::size_t vertexCount) const {
@@ -50,7 +55,7 @@ class CornerAttribute {
   static constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
   const std::vector<T>& values_;
   std::vector<std::uint32_t> chosen_;
-  bool used_ = false, inconsistent_ = false;
+  bool used_ = false, inconsistent_ = false, incomplete_ = false;
 };
 
 class ObjReader {
@@ -158,16 +163,20 @@ class ObjReader {
       corners_.push_back(vertex);
       if (vt.empty()) {
         texcoordUse_.missing();
+        cornerTexcoords_.push_back(kNone);
       } else {
         const std::uint32_t t = resolve(vt, texcoords_.size(), "texture coordinate", corner);
         texcoordUse_.use(vertex, t, positions_.size());
+        cornerTexcoords_.push_back(t);
       }
       if (vn.empty()) {
         normalUse_.missing();
+        cornerNormals_.push_back(kNone);
       } else {
         const std::uint32_t n = resolve(vn, normals_.size(), "normal", corner);
         normalUse_.use(vertex, n, positions_.size());
         document_->normalUses.emplace_back(n, vertex);
+        cornerNormals_.push_back(n);
       }
     }
     if (const auto vertex = revisitedVertex(corners_, scratch_))
@@ -179,6 +188,7 @@ class ObjReader {
   }
 
   Mesh finish() {
+    if (texcoordUse_.seams() || normalUse_.seams()) return finishSplit();
     auto& uses = document_->normalUses;
     std::sort(uses.begin(), uses.end());
     uses.erase(std::unique(uses.begin(), uses.end()), uses.end());
@@ -203,6 +213,86 @@ class ObjReader {
     return mesh;
   }
 
+  // Texture coordinates or normals that differ between a vertex's corners: one mesh vertex per
+  // distinct (vertex, texture coordinate, normal) corner, so that both come out per vertex. An
+  // attribute that some corners lack stays out, as it does without seams.
+  Mesh finishSplit() {
+    const bool withTexcoords = texcoordUse_.complete(), withNormals = normalUse_.complete();
+    ObjDocument::Split& split = document_->split;
+    split.firstMeshVertex.assign(positions_.size(), kNone);
+    std::unordered_map<CornerKey, std::uint32_t, CornerKeyHash> vertexOf;
+    const std::vector<std::uint32_t>& fileCorners = document_->polygons.indices;
+    std::vector<std::uint32_t> meshCorners(fileCorners.size());
+    Mesh mesh;
+    for (std::size_t c = 0; c < fileCorners.size(); ++c) {
+      const std::uint32_t v = fileCorners[c];
+      CornerKey key{v, withTexcoords ? texcoords_[cornerTexcoords_[c]] : glm::vec2(0.0f),
+                    withNormals ? normals_[cornerNormals_[c]] : glm::vec3(0.0f)};
+      const auto [it, added] = vertexOf.try_emplace(key, std::uint32_t(split.fileVertex.size()));
+      if (added) {
+        split.fileVertex.push_back(v);
+        if (split.firstMeshVertex[v] == kNone) split.firstMeshVertex[v] = it->second;
+      }
+      meshCorners[c] = it->second;
+    }
+    // Vertices no face uses keep a mesh vertex of their own, at the end.
+    for (std::uint32_t v = 0; v < positions_.size(); ++v)
+      if (split.firstMeshVertex[v] == kNone) split.firstMeshVertex[v] = std::uint32_t(split.fileVertex.size()), split.fileVertex.push_back(v);
+    const std::size_t n = split.fileVertex.size();
+    mesh.positions.resize(n);
+    for (std::size_t i = 0; i < n; ++i) mesh.positions[i] = positions_[split.fileVertex[i]];
+    if (withTexcoords || withNormals) {
+      std::vector<glm::vec2> texcoords(withTexcoords ? n : 0, glm::vec2(0.0f));
+      std::vector<glm::vec3> normals(withNormals ? n : 0, glm::vec3(0.0f, 0.0f, 1.0f));
+      for (std::size_t c = 0; c < fileCorners.size(); ++c) {
+        if (withTexcoords) texcoords[meshCorners[c]] = texcoords_[cornerTexcoords_[c]];
+        if (withNormals) normals[meshCorners[c]] = normals_[cornerNormals_[c]];
+      }
+      if (withTexcoords) {
+        for (glm::vec2& t : texcoords) t.y = 1.0f - t.y;  // glTF's origin at the top left
+        mesh.texcoords.push_back(std::move(texcoords));
+      }
+      mesh.normals = std::move(normals);
+    }
+    if (allColored_ && !positions_.empty()) {
+      std::vector<glm::vec4> colors(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec4 c = colors_[split.fileVertex[i]];
+        colors[i] = glm::vec4(srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z), c.w);
+      }
+      mesh.colors.push_back(std::move(colors));
+    }
+    const PolygonList& polygons = document_->polygons;
+    for (std::size_t f = 0; f < polygons.size(); ++f)
+      split.polygons.add(std::span(meshCorners).subspan(polygons.offsets[f], polygons.offsets[f + 1] - polygons.offsets[f]));
+    appendPolygonTriangles(split.polygons, mesh.triangles);
+    // Which mesh vertices' new normals each `vn` line gets.
+    auto& uses = document_->normalUses;
+    uses.clear();
+    for (std::size_t c = 0; c < fileCorners.size(); ++c)
+      if (cornerNormals_[c] != kNone) uses.emplace_back(cornerNormals_[c], meshCorners[c]);
+    std::sort(uses.begin(), uses.end());
+    uses.erase(std::unique(uses.begin(), uses.end()), uses.end());
+    mesh.source = std::move(document_);
+    return mesh;
+  }
+
+  struct CornerKey {
+    std::uint32_t vertex;
+    glm::vec2 texcoord;
+    glm::vec3 normal;
+    bool operator==(const CornerKey&) const = default;
+  };
+  struct CornerKeyHash {
+    std::size_t operator()(const CornerKey& k) const {
+      std::size_t h = std::hash<std::uint32_t>()(k.vertex);
+      for (float f : {k.texcoord.x, k.texcoord.y, k.normal.x, k.normal.y, k.normal.z})
+        h = h * 1000003u ^ std::hash<float>()(f);
+      return h;
+    }
+  };
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
   const std::filesystem::path& path_;
   std::shared_ptr<ObjDocument> document_;
   std::string_view text_;
@@ -217,6 +307,7 @@ class ObjReader {
   std::vector<glm::uvec3> triangles_;
   CornerAttribute<glm::vec2> texcoordUse_{texcoords_};
   CornerAttribute<glm::vec3> normalUse_{normals_};
+  std::vector<std::uint32_t> cornerTexcoords_, cornerNormals_;  // per corner in file order, or kNone
 };
 
 void appendVec3(std::string& text, const char* keyword, const glm::vec3& v) {
@@ -277,7 +368,7 @@ void writeFromDocument(const Mesh& mesh, const ObjDocument& document, OutputBuff
     if (position) {
       const ObjDocument::PositionLine& line = document.positionLines[v];
       text.append(source.substr(cursor, line.begin - cursor));
-      appendVec3(text, "v", mesh.positions[v]);
+      appendVec3(text, "v", mesh.positions[document.isSplit() ? document.split.firstMeshVertex[v] : v]);
       text.append(source.substr(line.tailBegin, line.end - line.tailBegin));  // w, colour, comment
       cursor = line.end;
       ++v;
@@ -357,11 +448,25 @@ Mesh readObj(const std::filesystem::path& path) {
   return ObjReader(path, std::move(document)).read();
 }
 
+std::uint32_t meshVertexOfFileVertex(const Mesh& mesh, std::uint32_t fileVertex) {
+  const auto* document = dynamic_cast<const ObjDocument*>(mesh.source.get());
+  return document && document->isSplit() ? document->split.firstMeshVertex[fileVertex] : fileVertex;
+}
+
+std::size_t fileVertexCount(const Mesh& mesh) {
+  const auto* document = dynamic_cast<const ObjDocument*>(mesh.source.get());
+  return document && document->isSplit() ? document->split.firstMeshVertex.size() : mesh.vertexCount();
+}
+
 void writeObj(const Mesh& mesh, std::ostream& out) {
   OutputBuffer buffer(out);
   const auto* document = dynamic_cast<const ObjDocument*>(mesh.source.get());
-  if (document != nullptr && document->positionLines.size() == mesh.vertexCount() &&
-      isTriangulationOf(mesh.triangles, document->polygons))
+  const bool same = document != nullptr && (document->isSplit()
+                                                ? document->split.fileVertex.size() == mesh.vertexCount() &&
+                                                      isTriangulationOf(mesh.triangles, document->split.polygons)
+                                                : document->positionLines.size() == mesh.vertexCount() &&
+                                                      isTriangulationOf(mesh.triangles, document->polygons));
+  if (same)
     writeFromDocument(mesh, *document, buffer);
   else
     writeGeneric(mesh, buffer);

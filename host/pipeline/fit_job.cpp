@@ -16,6 +16,7 @@
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
 #include "io/mesh_io.h"
+#include "io/obj_document.h"
 #include "mesh/mesh_report.h"
 #include "primitives/primitives.h"
 
@@ -172,16 +173,21 @@ PreparedFit prepareFit(const FitRequest& request) {
   std::vector<FeaturePair> features;
   if (!request.featuresFile.empty()) {
     features = readFeatureFile(request.featuresFile);
-    for (std::size_t i = 0; i < features.size(); ++i)
-      if (features[i].vertex >= out.templateMesh.vertexCount())
+    // Indices are the file's: an OBJ split at its seams has more vertices than `v` lines.
+    const std::size_t templateVertices = fileVertexCount(out.templateMesh);
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      if (features[i].vertex >= templateVertices)
         throw InputError(request.featuresFile + ": feature " + std::to_string(i) + " names template vertex " +
                          std::to_string(features[i].vertex) + " but the template has " +
-                         std::to_string(out.templateMesh.vertexCount()) + " vertices");
+                         std::to_string(templateVertices) + " vertices");
+      features[i].vertex = meshVertexOfFileVertex(out.templateMesh, features[i].vertex);
+    }
   }
 
   // Build the target surface and place the two.
   std::vector<glm::vec3> start = out.welded.positions;
   std::vector<glm::vec3> targetVertices;  // per vertex of the target file or tessellation, for features
+  const Mesh* targetAsRead = nullptr;     // the target file as read, when it is one
   if (out.targetIsPrimitive) {
     PlacedPrimitive placed{targetSpec, {}};
     placed.placement.translation = targetSpec.center;
@@ -209,6 +215,7 @@ PreparedFit prepareFit(const FitRequest& request) {
     out.targetMesh.positions = preparation.proxy.positions;
     out.targetMesh.triangles = preparation.proxy.triangles;
     targetVertices = loaded->file.positions;
+    targetAsRead = &loaded->file;
     out.inputs["target"] = {{"file", request.targetInput}, {"point_cloud", preparation.isPointCloud()},
                             {"preparation", preparation.toJson()}};
     out.inputs["target"]["vertices"] = loaded->file.vertexCount();
@@ -232,10 +239,11 @@ PreparedFit prepareFit(const FitRequest& request) {
   for (const FeaturePair& f : features) {
     glm::vec3 point = out.frame && !f.targetVertex ? out.frame->apply(f.point) : f.point;
     if (f.targetVertex) {
-      if (*f.targetVertex >= targetVertices.size())
+      const std::size_t fileVertices = targetAsRead ? fileVertexCount(*targetAsRead) : targetVertices.size();
+      if (*f.targetVertex >= fileVertices)
         throw InputError(request.featuresFile + ": target vertex " + std::to_string(*f.targetVertex) +
-                         " is out of range (the target has " + std::to_string(targetVertices.size()) + " vertices)");
-      point = targetVertices[*f.targetVertex];
+                         " is out of range (the target has " + std::to_string(fileVertices) + " vertices)");
+      point = targetVertices[targetAsRead ? meshVertexOfFileVertex(*targetAsRead, *f.targetVertex) : *f.targetVertex];
       if (!std::isfinite(point.x + point.y + point.z))
         throw InputError(request.featuresFile + ": target vertex " + std::to_string(*f.targetVertex) +
                          " has a non-finite position");

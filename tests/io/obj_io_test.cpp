@@ -4,8 +4,11 @@
 
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <set>
+#include <utility>
 
 #include "io/io_test_helpers.h"
+#include "io/mesh_io.h"
 #include "io/obj_document.h"
 
 using namespace sdm;
@@ -63,26 +66,74 @@ TEST_CASE("OBJ: v/vt/vn corners, negative indices, quads, vertex colours", "[io]
   CHECK(document->normalLines.size() == 1);
 }
 
-TEST_CASE("OBJ: per-corner texture coordinates that differ per vertex stay out of the mesh", "[io][obj]") {
+TEST_CASE("OBJ: a vertex whose corners carry different texture coordinates is split, as glTF exporters split it", "[io][obj]") {
   const auto dir = scratchDir("obj-seam");
   const std::string common =
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 0.5\nvn 0 0 1\n";
-  const Mesh seam = readObj(writeScratchFile(dir, "seam.obj", common + "f 1/1 2/2 3/3\nf 2/4 4/2 3/3\n"));
-  CHECK(seam.texcoords.empty());
-  CHECK(seam.normals.empty());
+  // Vertex 2 is 2/2 in the first face and 2/4 in the second: a seam through it.
+  const std::string seamText = common + "f 1/1 2/2 3/3\nf 2/4 4/2 3/3\n";
+  const Mesh seam = readObj(writeScratchFile(dir, "seam.obj", seamText));
+  REQUIRE(seam.vertexCount() == 5);
+  CHECK(seam.triangles[0] == glm::uvec3(0, 1, 2));
+  CHECK(seam.triangles[1] == glm::uvec3(3, 4, 2));
+  CHECK(seam.positions[1] == seam.positions[3]);  // the two copies of vertex 2
+  REQUIRE(seam.texcoords.size() == 1);
+  CHECK(seam.texcoords[0][1] == glm::vec2(1, 1));      // vt 1 0, v flipped
+  CHECK(seam.texcoords[0][3] == glm::vec2(0.5, 0.5));  // vt 0.5 0.5
+  CHECK(seam.normals.empty());                          // no corner names a vn
+  CHECK(fileVertexCount(seam) == 4);
+  CHECK(meshVertexOfFileVertex(seam, 1) == 1);
+  CHECK(meshVertexOfFileVertex(seam, 3) == 4);
+  // Written back, the file is the same text, v lines from the first copy of each vertex.
+  CHECK(readFile(writeObjFile(seam, dir / "seam-out.obj")) == seamText);
+  Mesh moved = seam;
+  for (glm::vec3& p : moved.positions) p.z = 2.0f;
+  const Mesh again = readObj(writeObjFile(moved, dir / "moved.obj"));
+  CHECK(again.triangles == seam.triangles);
+  CHECK(sameBits(again.texcoords[0], seam.texcoords[0]));
+  CHECK(again.positions[3].z == 2.0f);
+
+  // Where some corners have no vt, there is no per-vertex value to give them: no texcoords.
   const Mesh partial =
       readObj(writeScratchFile(dir, "partial.obj", common + "f 1/1/1 2/2/1 3/3/1\nf 2 4 3\n"));
   CHECK(partial.texcoords.empty());
   CHECK(partial.normals.empty());
-  // Two vt lines with the same value are one texture coordinate.
+  CHECK(partial.vertexCount() == 4);
+  // Two vt lines with the same value are one texture coordinate: no seam.
   const Mesh repeated =
       readObj(writeScratchFile(dir, "repeated.obj", common + "vt 1 0\nf 1/1 2/2 3/3\nf 2/5 4/4 3/3\n"));
   REQUIRE(repeated.texcoords.size() == 1);
+  CHECK(repeated.vertexCount() == 4);
   CHECK(repeated.texcoords[0][1] == glm::vec2(1, 1));
   const Mesh plain = readObj(writeScratchFile(dir, "plain.obj", common + "f 1 2 3\n"));
   CHECK(plain.texcoords.empty());
   CHECK(plain.colors.empty());
   CHECK(plain.faceCount() == 1);
+}
+
+TEST_CASE("OBJ: a model with seams keeps its texture coordinates through glTF", "[io][obj]") {
+  // A cube whose six faces each map the whole texture: 8 v lines, 24 corners, one mesh vertex per
+  // distinct (vertex, texture corner) pair.
+  const auto dir = scratchDir("obj-cube-seams");
+  std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+  const int quads[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {4, 1, 5, 8}};
+  for (const auto& q : quads)
+    text += "f " + std::to_string(q[0]) + "/1 " + std::to_string(q[1]) + "/2 " + std::to_string(q[2]) + "/3 " +
+            std::to_string(q[3]) + "/4\n";
+  std::set<std::pair<int, int>> distinct;
+  for (const auto& q : quads)
+    for (int k = 0; k < 4; ++k) distinct.insert({q[k], k});
+  const Mesh cube = readObj(writeScratchFile(dir, "cube.obj", text));
+  REQUIRE(cube.vertexCount() == distinct.size());
+  REQUIRE(distinct.size() > 8);
+  REQUIRE(cube.texcoords.size() == 1);
+  writeMesh(cube, dir / "cube.glb");
+  const Mesh glb = readMesh(dir / "cube.glb");
+  CHECK(glb.triangles == cube.triangles);
+  REQUIRE(glb.texcoords.size() == 1);
+  CHECK(sameBits(glb.texcoords[0], cube.texcoords[0]));
+  CHECK(sameBits(glb.positions, cube.positions));
 }
 
 TEST_CASE("OBJ: writing back replaces v and vn lines and keeps everything else", "[io][obj]") {

@@ -1,0 +1,68 @@
+// An OBJ template with texture seams through `sdm fit`: the .glb and .obj it writes keep the
+// template's faces and texture coordinates, and feature indices name the file's own vertices.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "io/mesh_io.h"
+#include "io/obj_document.h"
+#include "pipeline/fit_job.h"
+#include "support/test_support.h"
+
+using namespace sdm;
+using namespace sdm::test;
+
+namespace {
+
+// A unit cube whose six faces each map the whole texture: 8 `v` lines, split at every edge.
+std::string seamedCube() {
+  std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+  const int quads[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {4, 1, 5, 8}};
+  for (const auto& q : quads)
+    text += "f " + std::to_string(q[0]) + "/1 " + std::to_string(q[1]) + "/2 " + std::to_string(q[2]) + "/3 " +
+            std::to_string(q[3]) + "/4\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("a fitted OBJ template with seams keeps its faces and texture coordinates in .glb and .obj", "[cli][fit]") {
+  const auto dir = scratchDir("fit-seams");
+  writeFile(dir / "cube.obj", seamedCube());
+  const Mesh cube = readMesh(dir / "cube.obj");
+  REQUIRE(cube.texcoords.size() == 1);
+  REQUIRE(cube.vertexCount() > 8);
+  for (const char* name : {"fit.glb", "fit.obj"}) {
+    INFO(name);
+    const CommandResult result = runSdm("fit " + shellQuote((dir / "cube.obj").string()) + " sphere:L3 --seed 1 -o " +
+                                        shellQuote((dir / name).string()));
+    INFO(result.err);
+    REQUIRE(result.exitCode == 0);
+    const Mesh fitted = readMesh(dir / name);
+    CHECK(fitted.triangles == cube.triangles);
+    REQUIRE(fitted.texcoords.size() == 1);
+    CHECK(fitted.texcoords[0] == cube.texcoords[0]);
+  }
+  // The OBJ written back keeps every line but the v lines.
+  const std::string written = readFile(dir / "fit.obj");
+  const std::string original = seamedCube();
+  CHECK(written.substr(written.find("vt ")) == original.substr(original.find("vt ")));
+}
+
+TEST_CASE("feature indices name an OBJ's own vertices, also where its seams split them", "[cli][fit]") {
+  const auto dir = scratchDir("fit-seams-features");
+  writeFile(dir / "cube.obj", seamedCube());
+  // File vertex 1 is "v 1 0 0"; the split mesh's vertex 1 is another corner of the cube.
+  writeFile(dir / "features.json", nlohmann::json{{"features", {{{"vertex", 1}, {"point", {0, 0, 1}}}}}}.dump());
+  FitRequest request;
+  request.templateInput = (dir / "cube.obj").string();
+  request.targetInput = "sphere:L3";
+  request.featuresFile = (dir / "features.json").string();
+  const PreparedFit prepared = prepareFit(request);
+  REQUIRE(prepared.problem.features.size() == 1);
+  CHECK(prepared.problem.rest[prepared.problem.features[0].vertex] == glm::vec3(1, 0, 0));
+  // Past the file's 8 vertices is out of range, though the split mesh has more.
+  writeFile(dir / "features.json", nlohmann::json{{"features", {{{"vertex", 8}, {"point", {0, 0, 1}}}}}}.dump());
+  CHECK_THROWS_WITH(prepareFit(request), Catch::Contains("but the template has 8 vertices"));
+}
