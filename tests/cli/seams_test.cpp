@@ -66,3 +66,35 @@ TEST_CASE("feature indices name an OBJ's own vertices, also where its seams spli
   writeFile(dir / "features.json", nlohmann::json{{"features", {{{"vertex", 8}, {"point", {0, 0, 1}}}}}}.dump());
   CHECK_THROWS_WITH(prepareFit(request), Catch::Contains("but the template has 8 vertices"));
 }
+
+TEST_CASE("a fitted glTF template with seams and two more attributes keeps its faces and attributes", "[cli][fit]") {
+  const auto dir = scratchDir("fit-gltf-seams");
+  writeFile(dir / "cube.obj", seamedCube());
+  Mesh cube = readMesh(dir / "cube.obj");
+  cube.source.reset();
+  // A second texture set and vertex colours, different at the seam's copies too.
+  std::vector<glm::vec2> second;
+  std::vector<glm::vec4> colours;
+  for (std::size_t v = 0; v < cube.vertexCount(); ++v) {
+    second.push_back({0.01f * float(v), 1.0f - 0.02f * float(v)});
+    colours.push_back({0.5f, 0.03f * float(v), 0.25f, 1.0f});
+  }
+  cube.texcoords.push_back(second);
+  cube.colors.push_back(colours);
+  writeMesh(cube, dir / "template.glb");
+  const Mesh templ = readMesh(dir / "template.glb");
+  REQUIRE(templ.texcoords.size() == 2);
+  REQUIRE(templ.colors.size() == 1);
+  const CommandResult result = runSdm("fit " + shellQuote((dir / "template.glb").string()) +
+                                      " sphere:L3 --seed 1 -o " + shellQuote((dir / "fit.glb").string()));
+  INFO(result.err);
+  REQUIRE(result.exitCode == 0);
+  const Mesh fitted = readMesh(dir / "fit.glb");
+  CHECK(fitted.triangles == templ.triangles);
+  REQUIRE(fitted.texcoords.size() == 2);
+  CHECK(fitted.texcoords[0] == templ.texcoords[0]);
+  CHECK(fitted.texcoords[1] == templ.texcoords[1]);
+  REQUIRE(fitted.colors.size() == 1);
+  CHECK(fitted.colors[0] == templ.colors[0]);
+  CHECK(fitted.positions != templ.positions);  // it was fitted
+}
