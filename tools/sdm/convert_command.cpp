@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "commands.h"
+#include "io/attribute_loss.h"
+#include "io/input/read_error.h"
 #include "io/mesh_io.h"
 #include "output_checks.h"
 
@@ -19,6 +21,8 @@ void addConvertCommand(CLI::App& app) {
     checkOutputs({{"OUT", *out}}, {{"IN", *in}});
     const Mesh mesh = readMesh(*in);
     writeMesh(mesh, *out);
+    const std::string leftOut = attributesLeftOutLine(mesh, displayPath(*out), formatFromPath(*out));
+    if (!leftOut.empty()) std::cerr << "sdm convert: " << leftOut << "\n";
     std::cerr << "sdm convert: wrote " << *out << " (" << mesh.vertexCount() << " vertices, " << mesh.faceCount()
               << " faces)\n";
   });

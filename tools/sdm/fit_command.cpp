@@ -15,6 +15,8 @@
 #include "core/errors.h"
 #include "eval/quality.h"
 #include "io/atomic_file.h"
+#include "io/attribute_loss.h"
+#include "io/input/read_error.h"
 #include "io/mesh_io.h"
 #include "pipeline/fit_job.h"
 #include "vulkan/backend_factory.h"
@@ -128,6 +130,8 @@ void addFitCommand(CLI::App& app) {
     if (!onData.is_null()) outcome.report["onto_data"] = onData;
     const Mesh result = fittedMesh(prepared, outcome.positions);
     writeMesh(result, o->output);
+    const std::string leftOut = attributesLeftOutLine(result, displayPath(o->output), formatFromPath(o->output));
+    if (!leftOut.empty()) std::fprintf(stderr, "sdm fit: %s\n", leftOut.c_str());
     const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const auto evalStarted = std::chrono::steady_clock::now();
     QualityOptions qualityOptions;
