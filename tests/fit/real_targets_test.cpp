@@ -1,5 +1,5 @@
 // Real targets end to end (the real-targets issue's cases; docs/results.md has them all): an open
-// scan, a point cloud without normals and a one-sided scan. Each fit is written, read back and
+// scan, a point cloud without normals, a one-sided scan and an STL soup. Each fit is written, read back and
 // measured against the target's data as `sdm eval` measures it. Tagged [slow].
 #include <catch2/catch.hpp>
 
@@ -109,4 +109,12 @@ TEST_CASE("sphere level 5 onto one half of bunny00, a one-sided scan, covers its
   const Measured m = fitAndReadBack(path.string(), "half");
   checkTargets(m, false);
   CHECK(m.quality.verticesWithoutData > 0);
+}
+
+TEST_CASE("sphere level 5 onto CGAL's pig, an STL soup of 17 open pieces, meets the targets against its data", "[fit][slow]") {
+  // Wrapped (its pieces touch), moved onto the data, its mouth slit bridged by the wrap.
+  const auto path = test::cgalMesh("bunny00").parent_path() / "pig.stl";
+  REQUIRE(std::filesystem::exists(path));
+  const Measured m = fitAndReadBack(path.string(), "pig");
+  checkTargets(m);
 }
