@@ -1,10 +1,16 @@
 // winner_search.comp against its CPU twin (CpuBackend::findWinners, PointGrid::nearest): the
-// winners must be identical - same grid, same float arithmetic, same tie rule.
+// winners must be identical - same grid, same float arithmetic, same tie rule - on lavapipe,
+// which computes as the CPU does. On another driver (a GPU may fuse a multiply and an add) a
+// different winner is accepted only at a near tie: its distance to the query within 1e-5
+// relative of the CPU winner's, or the signed-distance rule decided within 1e-5 of its bound.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
+#include <span>
 
 #include "fit/cpu_backend.h"
+#include "fit/fit_kernels.h"
 #include "io/mesh_io.h"
 #include "shaders/shader_test_data.h"
 #include "support/test_support.h"
@@ -32,9 +38,37 @@ std::vector<std::int32_t> vulkanWinners(VulkanBackend& gpu, const TestMesh& m, s
   return winners;
 }
 
-std::size_t mismatches(const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b) {
+// A driver known to compute as the CPU does: winners must match exactly there.
+bool computesAsCpu(VulkanBackend& gpu) { return gpu.computeDevice().info().driverName == "llvmpipe"; }
+
+// Winners that differ from the CPU's, not counting near ties on a driver other than lavapipe.
+std::size_t mismatches(const std::vector<std::int32_t>& expected, const std::vector<std::int32_t>& actual,
+                       std::span<const glm::vec3> positions, std::span<const WinnerQuery> queries, float zeta,
+                       VulkanBackend& gpu) {
+  constexpr double kTieTolerance = 1e-5;  // relative: a few float roundings of the distances
+  const bool exact = computesAsCpu(gpu);
+  auto nearBound = [&](std::int32_t w, const WinnerQuery& q) {
+    const double sd = kernels::signedDistance(positions[std::size_t(w)], q.point, q.normal);
+    return std::isfinite(zeta) && std::fabs(sd + zeta) <= kTieTolerance * (1.0 + std::fabs(sd) + std::fabs(zeta));
+  };
   std::size_t n = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    if (expected[i] == actual[i]) continue;
+    if (exact) {
+      ++n;
+      continue;
+    }
+    const WinnerQuery& q = queries[i];
+    bool tie = false;
+    if (expected[i] >= 0 && actual[i] >= 0) {
+      const double de = glm::length(positions[std::size_t(expected[i])] - q.point);
+      const double da = glm::length(positions[std::size_t(actual[i])] - q.point);
+      tie = relativeDifference(de, da) <= kTieTolerance || nearBound(expected[i], q) || nearBound(actual[i], q);
+    } else {
+      tie = nearBound(expected[i] >= 0 ? expected[i] : actual[i], q);
+    }
+    n += !tie;
+  }
   return n;
 }
 
@@ -45,11 +79,13 @@ TEST_CASE("winner_search: identical winners on a sphere with random queries", "[
   Random random(11);
   const auto queries = randomQueries(random, 3000);
   auto gpu = validatedBackend();
+  // Mesa's CPU driver is the one held to exact winners (CI's device).
+  if (gpu->computeDevice().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU) CHECK(computesAsCpu(*gpu));
   for (const float zeta : {0.0f, 0.05f, std::numeric_limits<float>::infinity()}) {
     INFO("zeta " << zeta);
     const auto expected = cpuWinners(sphere, sphere.mesh.positions, queries, zeta);
     const auto actual = vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, zeta);
-    CHECK(mismatches(expected, actual) == 0);
+    CHECK(mismatches(expected, actual, sphere.mesh.positions, queries, zeta, *gpu) == 0);
     if (zeta == 0.0f) CHECK(std::count(expected.begin(), expected.end(), -1) > 0);  // some queries have no winner
   }
   requireNoValidationMessages(*gpu);
@@ -72,7 +108,7 @@ TEST_CASE("winner_search: ties go to the smaller index", "[shaders][winner_searc
   auto gpu = validatedBackend();
   const auto expected = cpuWinners(twice, doubled, queries, 0.02f);
   const auto actual = vulkanWinners(*gpu, twice, doubled, queries, 0.02f);
-  CHECK(mismatches(expected, actual) == 0);
+  CHECK(expected == actual);  // copies at one position: the same arithmetic on any driver, so exact
   for (std::int32_t w : actual) CHECK(w < std::int32_t(n));
   requireNoValidationMessages(*gpu);
 }
@@ -86,7 +122,8 @@ TEST_CASE("winner_search: random points in a box, zeta from none to everything",
   auto gpu = validatedBackend();
   for (const float zeta : {-0.1f, 0.0f, 0.3f}) {
     INFO("zeta " << zeta);
-    CHECK(mismatches(cpuWinners(cloud, points, queries, zeta), vulkanWinners(*gpu, cloud, points, queries, zeta)) == 0);
+    CHECK(mismatches(cpuWinners(cloud, points, queries, zeta), vulkanWinners(*gpu, cloud, points, queries, zeta), points,
+                     queries, zeta, *gpu) == 0);
   }
   requireNoValidationMessages(*gpu);
 }
@@ -101,7 +138,7 @@ TEST_CASE("winner_search: queries past the loop budget resume and find the same 
   auto gpu = validatedBackend(tuning);
   const auto expected = cpuWinners(sphere, sphere.mesh.positions, queries, 0.0f);
   const auto actual = vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, 0.0f);
-  CHECK(mismatches(expected, actual) == 0);
+  CHECK(mismatches(expected, actual, sphere.mesh.positions, queries, 0.0f, *gpu) == 0);
   CHECK(gpu->statistics().winnerResumePasses > 0);
   requireNoValidationMessages(*gpu);
 }
@@ -131,11 +168,12 @@ TEST_CASE("winner_search: the bunny's control points against a sphere template",
   const float zeta = 0.01f * glm::length(hi - lo);
   const auto expected = cpuWinners(sphere, template_, queries, zeta);
   const auto actual = vulkanWinners(*gpu, sphere, template_, queries, zeta);
-  CHECK(mismatches(expected, actual) == 0);
+  CHECK(mismatches(expected, actual, template_, queries, zeta, *gpu) == 0);
   // ... and with the template moved onto the bunny's surface (winners close to their queries).
   std::vector<glm::vec3> onSurface(template_.size());
   for (std::size_t i = 0; i < onSurface.size(); ++i) onSurface[i] = bunny.positions[(i * 7919) % bunny.positions.size()];
-  CHECK(mismatches(cpuWinners(sphere, onSurface, queries, zeta), vulkanWinners(*gpu, sphere, onSurface, queries, zeta)) == 0);
+  CHECK(mismatches(cpuWinners(sphere, onSurface, queries, zeta), vulkanWinners(*gpu, sphere, onSurface, queries, zeta),
+                   onSurface, queries, zeta, *gpu) == 0);
   requireNoValidationMessages(*gpu);
 }
 
@@ -150,7 +188,8 @@ TEST_CASE("winner_search: identical winners above 65,536 vertices (lavapipe's lo
   for (const float zeta : {0.0f, std::numeric_limits<float>::infinity()}) {
     INFO("zeta " << zeta);
     CHECK(mismatches(cpuWinners(sphere, sphere.mesh.positions, queries, zeta),
-                     vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, zeta)) == 0);
+                     vulkanWinners(*gpu, sphere, sphere.mesh.positions, queries, zeta), sphere.mesh.positions, queries, zeta,
+                     *gpu) == 0);
   }
   requireNoValidationMessages(*gpu);
 }
@@ -185,7 +224,7 @@ TEST_CASE("winner_search: a grid kept across small moves still gives the exact w
       cpu.findWinners(queries, zeta, expected);
       gpu->findWinners(queries, zeta, actual);
       INFO("batch " << b << ", zeta " << zeta);
-      CHECK(mismatches(expected, actual) == 0);
+      CHECK(mismatches(expected, actual, positions, queries, zeta, *gpu) == 0);
       compared += queries.size();
     }
   }
