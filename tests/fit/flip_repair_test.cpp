@@ -6,9 +6,26 @@
 #include <algorithm>
 
 #include "fit/fit_support.h"
+#include "io/mesh_io.h"
+#include "primitives/primitives.h"
 #include "support/test_support.h"
 
 using namespace sdm;
+
+namespace {
+
+// A target that passes through itself (a sphere whose north cap is pushed down through its south
+// side): a fit that follows it crosses itself there, on every attempt and every seed.
+std::string piercedSphere() {
+  Mesh pierced = makePrimitive(parsePrimitiveSpec("sphere:L2"));
+  for (glm::vec3& p : pierced.positions)
+    if (p.z > 0.6f) p.z -= 1.9f;
+  const auto path = test::scratchDir("repair-pierced") / "pierced.off";
+  writeMesh(pierced, path);
+  return path.string();
+}
+
+}  // namespace
 
 TEST_CASE("the repair after the lift removes flipped and self-intersecting faces", "[fit][repair]") {
   FitOptions options;
@@ -51,22 +68,29 @@ TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[
 }
 
 TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and the best attempt is kept", "[fit][repair]") {
-  // CGAL's cow onto the capped cylinder, seed 1: the first attempt leaves a flipped face, the
-  // first retry none, so no second retry is made.
+  // Onto a target that passes through itself, every attempt leaves bad faces.
+  const std::string target = piercedSphere();
   FitOptions options;
   options.seed = 1;
-  const std::string cow = test::cgalMesh("cow").string();
-  const test::FitRun run = test::runFitJob(cow, "cylinder", options);
+  options.finishRetries = 2;
+  options.finishRefinePasses = 0;  // the retries are under test, not what they run
+  options.finishCoverageRounds = 0;
+  const test::FitRun run = test::runFitJob("sphere:L2", target, options);
   const nlohmann::json& attempts = run.outcome.report["finish"]["attempts"];
   INFO(attempts.dump());
   const std::vector<std::size_t> bad = attempts["bad_faces"];
-  REQUIRE(bad.size() == 2);
-  CHECK(bad.front() > 0);
-  CHECK(bad.back() == 0);
-  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == 0);
-  // Without retries: the first attempt only.
+  REQUIRE(bad.front() > 0);
+  // Attempts go on while faces are left bad, up to the retries, and stop at the first clean one.
+  CHECK(bad.size() >= 2);
+  CHECK(bad.size() <= 3);
+  for (std::size_t k = 0; k + 1 < bad.size(); ++k) CHECK(bad[k] > 0);
+  if (bad.size() < 3) CHECK(bad.back() == 0);
+  // The best attempt is the one kept: the result has its count (as the flip repair counts it).
+  const std::size_t best = *std::min_element(bad.begin(), bad.end());
+  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == best);
+  // Without retries: the first attempt only, with the first count.
   options.finishRetries = 0;
-  const test::FitRun once = test::runFitJob(cow, "cylinder", options);
-  CHECK(once.outcome.report["finish"]["attempts"]["bad_faces"].size() == 1);
-  CHECK(once.quality.flippedFaces + once.quality.degenerateFaces + once.quality.selfIntersectingPairs == bad.front());
+  const test::FitRun once = test::runFitJob("sphere:L2", target, options);
+  REQUIRE(once.outcome.report["finish"]["attempts"]["bad_faces"].size() == 1);
+  CHECK(once.outcome.report["finish"]["attempts"]["bad_faces"][0].get<std::size_t>() == bad.front());
 }
