@@ -140,9 +140,10 @@ EstimatedNormals estimateNormals(std::span<const glm::vec3> points) {
   CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(cloud, kNormalNeighbours, parameters);
   // The spanning tree orients the neighbour graph's piece that holds the highest point, from
   // there; it runs again on what it left, until every piece is oriented from its own highest
-  // point. The pieces are reported, largest first.
+  // point, up to kMaxOrientedPieces pieces. The pieces are reported, largest first.
   EstimatedNormals result;
-  for (auto first = cloud.begin(); first != cloud.end();) {
+  auto first = cloud.begin();
+  while (first != cloud.end() && result.pieces.size() < kMaxOrientedPieces) {
     std::vector<Entry> rest(first, cloud.end());
     const auto firstUnoriented = CGAL::mst_orient_normals(rest, kNormalNeighbours, parameters);
     const std::size_t oriented = std::size_t(std::distance(rest.begin(), firstUnoriented));
@@ -151,6 +152,7 @@ EstimatedNormals estimateNormals(std::span<const glm::vec3> points) {
     result.pieces.push_back(oriented);
     first += std::ptrdiff_t(oriented);
   }
+  result.unoriented = std::size_t(std::distance(first, cloud.end()));
   std::sort(result.pieces.begin(), result.pieces.end(), std::greater<>());
   result.normals.resize(points.size());
   for (const Entry& e : cloud) {

@@ -25,12 +25,13 @@ std::vector<glm::vec3> smoothPoints(std::span<const glm::vec3> points);
 
 struct EstimatedNormals {
   std::vector<glm::vec3> normals;   // one per point, unit
-  std::vector<std::size_t> pieces;  // points in each piece of the neighbour graph, largest first
+  std::vector<std::size_t> pieces;  // points in each oriented piece of the neighbour graph, largest first
+  std::size_t unoriented = 0;       // points in pieces past kMaxOrientedPieces (their jet normals' sign is arbitrary)
   /// Points outside the largest piece: their orientation does not follow from its.
   std::size_t outsideLargestPiece() const {
-    std::size_t all = 0;
+    std::size_t all = unoriented;
     for (std::size_t n : pieces) all += n;
-    return pieces.empty() ? 0 : all - pieces.front();
+    return pieces.empty() ? all : all - pieces.front();
   }
 };
 

@@ -49,27 +49,27 @@ std::array<glm::dvec3, 3> spreadAxes(std::span<const glm::vec3> points) {
 HeightField heightFieldOf(std::span<const glm::vec3> points, std::span<const glm::vec3> normals) {
   HeightField field;
   if (points.size() < 3) return field;
-  field.up = glm::vec3(spreadAxes(points)[0]);
+  const std::array<glm::dvec3, 3> axes = spreadAxes(points);
+  field.up = axes[0], field.across[0] = axes[1], field.across[1] = axes[2];
   // Which side the scanner was on does not follow from the points: the side of the file's +z
   // (aerial scans are z-up), or of +y when the axis is nearer y (meshes are mostly y-up).
-  const glm::vec3 fileUp = std::abs(field.up.z) >= std::abs(field.up.y) ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-  if (glm::dot(field.up, fileUp) < 0.0f) field.up = -field.up;
+  const glm::dvec3 fileUp = std::abs(field.up.z) >= std::abs(field.up.y) ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+  if (glm::dot(field.up, fileUp) < 0.0) field.up = -field.up, field.across[0] = -field.across[0];  // still right-handed
   std::size_t along = 0;
-  for (const glm::vec3& n : normals) along += std::abs(glm::dot(n, field.up)) >= kHeightFieldNormalCosine;
+  for (const glm::vec3& n : normals) along += std::abs(glm::dot(glm::dvec3(n), field.up)) >= kHeightFieldNormalCosine;
   field.alongUpShare = normals.empty() ? 0.0 : double(along) / double(normals.size());
   return field;
 }
 
 TriangleSoup heightFieldSlab(std::span<const glm::vec3> points, const HeightField& field, double depth) {
-  std::array<glm::dvec3, 3> axes = spreadAxes(points);
-  if (glm::dot(axes[0], glm::dvec3(field.up)) < 0.0) axes[0] = -axes[0], axes[1] = -axes[1];  // keep right-handed
+  const glm::dvec3 upAxis = field.up, first = field.across[0], second = field.across[1];
   std::vector<std::pair<Kernel2::Point_2, std::uint32_t>> planar;
   planar.reserve(points.size());
   double lowest = std::numeric_limits<double>::infinity();
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const glm::dvec3 p(points[i]);
-    planar.emplace_back(Kernel2::Point_2(glm::dot(p, axes[1]), glm::dot(p, axes[2])), i);
-    lowest = std::min(lowest, glm::dot(p, axes[0]));
+    planar.emplace_back(Kernel2::Point_2(glm::dot(p, first), glm::dot(p, second)), i);
+    lowest = std::min(lowest, glm::dot(p, upAxis));
   }
   cgal::reseedCgalRandom();  // the insertion order's shuffle decides among cocircular points
   Delaunay triangulation(planar.begin(), planar.end());
@@ -93,7 +93,6 @@ TriangleSoup heightFieldSlab(std::span<const glm::vec3> points, const HeightFiel
   if (twiceArea < 0.0) std::reverse(border.begin(), border.end());
 
   const double bottomHeight = lowest - depth;
-  const glm::dvec3 upAxis = axes[0];
   auto below = [&](std::uint32_t i) {
     const glm::dvec3 p(points[i]);
     return glm::vec3(p + (bottomHeight - glm::dot(p, upAxis)) * upAxis);

@@ -14,8 +14,9 @@
 namespace sdm {
 
 struct HeightField {
-  glm::vec3 up{0.0f, 0.0f, 1.0f};  // the thinnest axis of the points (unit)
-  double alongUpShare = 0.0;       // share of the points whose normal is near `up`
+  glm::dvec3 up{0.0, 0.0, 1.0};  // the thinnest axis of the points (unit)
+  glm::dvec3 across[2]{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}};  // the ground plane's axes: across[0] x across[1] = up
+  double alongUpShare = 0.0;     // share of the points whose normal is near `up`
 };
 
 /// The height-field reading of the points: `up` is the axis of least spread, turned to the side of
@@ -26,6 +27,7 @@ HeightField heightFieldOf(std::span<const glm::vec3> points, std::span<const glm
 /// The closed slab over the points (height_field.h's header says how), outward; every point
 /// that the ground plane does not see twice is one of its vertices. Empty when the points span no
 /// area over the plane.
+/// `field` is heightFieldOf(points, ...).
 TriangleSoup heightFieldSlab(std::span<const glm::vec3> points, const HeightField& field, double depth);
 
 }  // namespace sdm

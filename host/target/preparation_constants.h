@@ -42,6 +42,11 @@ inline constexpr std::size_t kMaxReconstructionPoints = 40000;
 inline constexpr std::size_t kReconstructionSample = 20000;
 /// Seed of the subsample (a fixed one: the same cloud gives the same proxy).
 inline constexpr std::uint64_t kReconstructionSampleSeed = 1;
+/// Pieces (count) of a cloud's neighbour graph whose normals are oriented, each from its highest
+/// point: each spanning tree is a pass over the points left (about 0.03 s over b9.ply's 22,000, from
+/// the report's estimate_normals step), and a cloud in more pieces is not one sheet: the height
+/// field and the wrap it goes to need no orientation.
+inline constexpr std::size_t kMaxOrientedPieces = 64;
 /// Share of points that may lie outside the largest piece of the neighbour graph (whose normals
 /// are oriented apart from it) before the cloud counts as several sheets and is wrapped instead.
 inline constexpr double kMaxUnorientedShare = 0.02;
@@ -60,8 +65,9 @@ inline constexpr std::size_t kHandleCutBasePoints = 64;
 /// roofs and ground in an aerial scan, not its walls.
 inline constexpr double kHeightFieldNormalCosine = 0.7;
 /// Share of a cloud's normals along its thinnest axis from which a cloud whose normals cannot be
-/// oriented as one sheet is closed as a height-field slab (b9.ply: 0.95; a closed shape's
-/// normals, spread over the sphere: about 0.3).
+/// oriented as one sheet is closed as a height-field slab (b9.ply: 0.96, the report's
+/// height_field step of `sdm fit sphere:L5 b9.ply`; a closed shape's normals, spread over the
+/// sphere: about 0.3).
 inline constexpr double kMinHeightFieldShare = 0.8;
 /// Depth of a height-field slab's flat bottom below its lowest point, as a share of the
 /// diagonal: thick enough that the template's faces turn the slab's rim without crossing.

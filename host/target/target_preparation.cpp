@@ -333,6 +333,7 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
     EstimatedNormals estimated = estimateNormals(clean);
     normalStep.counts()["points"] = clean.size();
     normalStep.counts()["pieces"] = estimated.pieces.size();
+    normalStep.counts()["unoriented"] = estimated.unoriented;
     normalStep.counts()["outside_largest_piece"] = estimated.outsideLargestPiece();
     normalStep.close();
     if (double(estimated.outsideLargestPiece()) > kMaxUnorientedShare * double(clean.size())) {

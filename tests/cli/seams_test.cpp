@@ -7,6 +7,7 @@
 #include "io/mesh_io.h"
 #include "io/obj_document.h"
 #include "pipeline/fit_job.h"
+#include "support/test_meshes.h"
 #include "support/test_support.h"
 
 using namespace sdm;
@@ -14,16 +15,7 @@ using namespace sdm::test;
 
 namespace {
 
-// A unit cube whose six faces each map the whole texture: 8 `v` lines, split at every edge.
-std::string seamedCube() {
-  std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
-  text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
-  const int quads[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {4, 1, 5, 8}};
-  for (const auto& q : quads)
-    text += "f " + std::to_string(q[0]) + "/1 " + std::to_string(q[1]) + "/2 " + std::to_string(q[2]) + "/3 " +
-            std::to_string(q[3]) + "/4\n";
-  return text;
-}
+std::string seamedCube() { return seamedCubeObj().text; }
 
 }  // namespace
 

@@ -33,9 +33,18 @@ Grid grid(int n, float z, float flipBelowX = -2.0f) {
   return g;
 }
 
-float centroidX(const Grid& g, std::span<const glm::vec3> at, std::uint32_t f) {
-  const glm::uvec3 t = g.triangles[f];
-  return (at[t.x].x + at[t.y].x + at[t.z].x) / 3.0f;
+
+// A judge that calls bad the faces of `mesh` for which `bad(face corners)` holds.
+template <typename Rule>
+BadFaces judgeBy(const Grid& mesh, Rule bad) {
+  return [&mesh, bad](std::span<const glm::vec3> at) {
+    std::vector<std::uint32_t> list;
+    for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+      const glm::uvec3 t = mesh.triangles[f];
+      if (bad(at[t.x], at[t.y], at[t.z])) list.push_back(f);
+    }
+    return list;
+  };
 }
 
 }  // namespace
@@ -46,14 +55,9 @@ TEST_CASE("the snap onto the data adds no face its judge counts as bad") {
   const TargetSurface proxy(TargetSurface::Open{}, proxyGrid.positions, proxyGrid.triangles);
   Grid mesh = grid(13, 0.1f);
   // The judge: a face right of x = 0.5 is bad once it sits on the data (below z = 0.05).
-  const BadFaces judge = [&](std::span<const glm::vec3> at) {
-    std::vector<std::uint32_t> bad;
-    for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-      const glm::uvec3 t = mesh.triangles[f];
-      if (centroidX(mesh, at, f) > 0.5f && (at[t.x].z + at[t.y].z + at[t.z].z) / 3.0f < 0.05f) bad.push_back(f);
-    }
-    return bad;
-  };
+  const BadFaces judge = judgeBy(mesh, [](const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    return (a.x + b.x + c.x) / 3.0f > 0.5f && (a.z + b.z + c.z) / 3.0f < 0.05f;
+  });
   const SnapResult snap = snapOntoData(mesh.positions, mesh.triangles, proxy, dataSurface, 0.2f, {}, judge);
   CHECK(judge(mesh.positions).empty());
   CHECK_FALSE(snap.undone);
@@ -76,14 +80,9 @@ TEST_CASE("the snap mends a face bad before it when the data under it faces away
   const TargetSurface dataSurface(TargetSurface::Open{}, data.positions, data.triangles);
   const TargetSurface proxy(TargetSurface::Open{}, proxyGrid.positions, proxyGrid.triangles);
   Grid mesh = grid(13, 0.1f);
-  const BadFaces judge = [&](std::span<const glm::vec3> at) {
-    std::vector<std::uint32_t> bad;
-    for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-      const glm::uvec3 t = mesh.triangles[f];
-      if (centroidX(mesh, at, f) < -0.8f && std::max({at[t.x].z, at[t.y].z, at[t.z].z}) > 0.05f) bad.push_back(f);
-    }
-    return bad;
-  };
+  const BadFaces judge = judgeBy(mesh, [](const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    return (a.x + b.x + c.x) / 3.0f < -0.8f && std::max({a.z, b.z, c.z}) > 0.05f;
+  });
   const std::size_t badBefore = judge(mesh.positions).size();
   REQUIRE(badBefore > 0);
   const SnapResult snap = snapOntoData(mesh.positions, mesh.triangles, proxy, dataSurface, 0.2f, {}, judge);

@@ -4,12 +4,11 @@
 
 #include <catch2/catch.hpp>
 #include <fstream>
-#include <set>
-#include <utility>
 
 #include "io/io_test_helpers.h"
 #include "io/mesh_io.h"
 #include "io/obj_document.h"
+#include "support/test_meshes.h"
 
 using namespace sdm;
 using namespace sdm::test;
@@ -112,21 +111,12 @@ TEST_CASE("OBJ: a vertex whose corners carry different texture coordinates is sp
 }
 
 TEST_CASE("OBJ: a model with seams keeps its texture coordinates through glTF", "[io][obj]") {
-  // A cube whose six faces each map the whole texture: 8 v lines, 24 corners, one mesh vertex per
-  // distinct (vertex, texture corner) pair.
+  // One mesh vertex per distinct (vertex, texture corner) pair.
   const auto dir = scratchDir("obj-cube-seams");
-  std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
-  text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
-  const int quads[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {4, 1, 5, 8}};
-  for (const auto& q : quads)
-    text += "f " + std::to_string(q[0]) + "/1 " + std::to_string(q[1]) + "/2 " + std::to_string(q[2]) + "/3 " +
-            std::to_string(q[3]) + "/4\n";
-  std::set<std::pair<int, int>> distinct;
-  for (const auto& q : quads)
-    for (int k = 0; k < 4; ++k) distinct.insert({q[k], k});
-  const Mesh cube = readObj(writeScratchFile(dir, "cube.obj", text));
-  REQUIRE(cube.vertexCount() == distinct.size());
-  REQUIRE(distinct.size() > 8);
+  const SeamedCube seamed = seamedCubeObj();
+  const Mesh cube = readObj(writeScratchFile(dir, "cube.obj", seamed.text));
+  REQUIRE(seamed.distinctCorners > 8);
+  REQUIRE(cube.vertexCount() == seamed.distinctCorners);
   REQUIRE(cube.texcoords.size() == 1);
   writeMesh(cube, dir / "cube.glb");
   const Mesh glb = readMesh(dir / "cube.glb");

@@ -76,10 +76,12 @@ TEST_CASE("sdm render --color flips shows reversed faces red, and only those", "
   const auto dir = scratchDir("render-flips");
   writeFile(dir / "good.off", octahedronOff());
   writeFile(dir / "bad.off", octahedronOff({0, 1, 2, 3}));  // the whole upper half reversed
+  // The octahedron's upper half: open, so no template, but a target (prepared as sdm fit does).
+  writeFile(dir / "upper.off", "OFF\n5 4 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n");
   const auto png = dir / "flips.png";
-  const auto run = [&](const std::string& mesh) {
+  const auto run = [&](const std::string& mesh, const std::string& target) {
     const CommandResult result = runSdm("render " + shellQuote((dir / mesh).string()) + " --target " +
-                                        shellQuote((dir / "good.off").string()) + " --color flips --views 1 --size 100 --up z -o " +
+                                        shellQuote((dir / target).string()) + " --color flips --views 1 --size 100 --up z -o " +
                                         shellQuote(png.string()));
     INFO(result.err);
     REQUIRE(result.exitCode == 0);
@@ -90,34 +92,19 @@ TEST_CASE("sdm render --color flips shows reversed faces red, and only those", "
       for (int x = 0; x < 100; ++x) view.set(x, y, image.get(x, y));
     return pixelsWhere(view, isRed);
   };
-  CHECK(run("good.off").count == 0);
-  const PixelBox red = run("bad.off");
-  CHECK(red.count > 500);
-  CHECK(red.y1 < 50);  // front view, z up: the reversed upper half is the top of the picture
+  for (const char* target : {"good.off", "upper.off"}) {
+    INFO(target);
+    CHECK(run("good.off", target).count == 0);
+    const PixelBox red = run("bad.off", target);
+    CHECK(red.count > 500);
+    CHECK(red.y1 < 50);  // front view, z up: the reversed upper half is the top of the picture
+  }
 }
 
-TEST_CASE("sdm render measures against an open scan and a cloud without normals, as sdm fit takes them", "[render][cli]") {
+TEST_CASE("sdm render measures against a cloud without normals, as sdm fit takes it", "[render][cli]") {
   const auto dir = scratchDir("render-scans");
-  writeFile(dir / "good.off", octahedronOff());
-  writeFile(dir / "bad.off", octahedronOff({0, 1, 2, 3}));
-  // The octahedron's upper half: open, so no template, but a target.
-  writeFile(dir / "upper.off", "OFF\n5 4 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n");
   const auto png = dir / "picture.png";
-  const auto redPixels = [&](const std::string& mesh, const std::string& target, const std::string& colour) {
-    const CommandResult result = runSdm("render " + shellQuote((dir / mesh).string()) + " --target " +
-                                        shellQuote((dir / target).string()) + " --color " + colour +
-                                        " --views 1 --size 100 --up z -o " + shellQuote(png.string()));
-    INFO(result.err);
-    REQUIRE(result.exitCode == 0);
-    const Image image = readPng(png);
-    Image view(100, 100, glm::vec3(1.0f));
-    for (int y = 0; y < 100; ++y)
-      for (int x = 0; x < 100; ++x) view.set(x, y, image.get(x, y));
-    return pixelsWhere(view, isRed).count;
-  };
-  CHECK(redPixels("good.off", "upper.off", "flips") == 0);
-  CHECK(redPixels("bad.off", "upper.off", "flips") > 500);
-  // A sphere's vertices as a PLY cloud without normals (refused before: a cloud needed normals).
+  // A sphere's vertices as a PLY cloud without normals: the preparation estimates them.
   const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
   std::string ply = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(sphere.vertexCount()) +
                     "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";

@@ -1,5 +1,8 @@
 #include "support/test_meshes.h"
 
+#include <set>
+#include <utility>
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -47,6 +50,27 @@ double signedVolume(const Mesh& mesh) {
     volume += glm::dot(glm::dvec3(mesh.positions[t.x]),
                        glm::cross(glm::dvec3(mesh.positions[t.y]), glm::dvec3(mesh.positions[t.z]))) / 6.0;
   return volume;
+}
+
+SeamedCube seamedCubeObj() {
+  SeamedCube cube;
+  cube.text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  cube.text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+  const int quads[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {4, 1, 5, 8}};
+  std::set<std::pair<int, int>> distinct;
+  for (const auto& q : quads) {
+    cube.text += "f";
+    for (int k = 0; k < 4; ++k) {
+      cube.text += ' ';
+      cube.text += std::to_string(q[k]);
+      cube.text += '/';
+      cube.text += std::to_string(k + 1);
+      distinct.insert({q[k], k});
+    }
+    cube.text += "\n";
+  }
+  cube.distinctCorners = distinct.size();
+  return cube;
 }
 
 }  // namespace sdm::test
