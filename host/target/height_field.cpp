@@ -127,4 +127,25 @@ TriangleSoup heightFieldSlab(std::span<const glm::vec3> points, const HeightFiel
   return used;
 }
 
+std::vector<std::uint8_t> heightFieldDataLabels(const TriangleSoup& slab, const HeightField& field, double depth,
+                                                double longestDataEdge) {
+  double bottom = std::numeric_limits<double>::infinity();
+  for (const glm::vec3& p : slab.positions) bottom = std::min(bottom, glm::dot(glm::dvec3(p), field.up));
+  // The slab's own vertices lie on its bottom, `depth` below the lowest point.
+  const auto madeBySlab = [&](std::uint32_t i) { return glm::dot(glm::dvec3(slab.positions[i]), field.up) < bottom + 0.5 * depth; };
+  const double longestSquared = longestDataEdge * longestDataEdge;
+  std::vector<std::uint8_t> labels(slab.triangles.size(), 0);
+  for (std::size_t f = 0; f < slab.triangles.size(); ++f) {
+    const glm::uvec3 t = slab.triangles[f];
+    if (madeBySlab(t.x) || madeBySlab(t.y) || madeBySlab(t.z)) continue;
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 edge = glm::dvec3(slab.positions[t[k]]) - glm::dvec3(slab.positions[t[(k + 1) % 3]]);
+      longest = std::max(longest, glm::dot(edge, edge));
+    }
+    labels[f] = longest <= longestSquared;
+  }
+  return labels;
+}
+
 }  // namespace sdm

@@ -5,7 +5,9 @@
 // It is closed as a slab instead: the points' own triangulation over the plane on top, skirts down
 // its border and a flat bottom below the lowest point.
 #include <optional>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -29,5 +31,12 @@ HeightField heightFieldOf(std::span<const glm::vec3> points, std::span<const glm
 /// area over the plane.
 /// `field` is heightFieldOf(points, ...).
 TriangleSoup heightFieldSlab(std::span<const glm::vec3> points, const HeightField& field, double depth);
+
+/// Per triangle of `slab` (heightFieldSlab's, `depth` as given to it): 1 where it lies on the
+/// scan, 0 where the slab made it. The skirts and the bottom are made; so is a top triangle with an
+/// edge longer than `longestDataEdge`: it bridges a gap in the scan (most often a wall, which an
+/// aerial scanner sees edge-on), and a fit over it has no data under it.
+std::vector<std::uint8_t> heightFieldDataLabels(const TriangleSoup& slab, const HeightField& field, double depth,
+                                                double longestDataEdge);
 
 }  // namespace sdm

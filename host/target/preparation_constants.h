@@ -72,6 +72,10 @@ inline constexpr double kMinHeightFieldShare = 0.8;
 /// Depth of a height-field slab's flat bottom below its lowest point, as a share of the
 /// diagonal: thick enough that the template's faces turn the slab's rim without crossing.
 inline constexpr double kSlabDepthShare = 0.05;
+/// A height-field slab's top triangle with an edge longer than this many average spacings of the
+/// cloud bridges a gap in the scan (a wall, seen edge-on from above) and has no data on it: a
+/// sampled surface's triangles through its own points have edges of one or two spacings.
+inline constexpr double kHeightFieldGapSpacings = 3.0;
 /// Alpha of the wraps tried, as the target's diagonal divided by these, finest first: the finest
 /// that gives one genus-0 piece is kept.
 inline constexpr std::array<double, 6> kWrapAlphaDivisors{120.0, 60.0, 40.0, 30.0, 20.0, 15.0};

@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -220,7 +221,8 @@ TriangleSoup wrapped(const TriangleSoup& data, double diagonal, std::vector<Prep
 // A cloud seen from one side (most normals along its thinnest axis) closed as a slab; nothing
 // when it is not one or the slab is not a closed genus-0 surface.
 std::optional<TriangleSoup> heightFieldProxy(std::span<const glm::vec3> points, std::span<const glm::vec3> normals,
-                                             double diagonal, std::vector<PreparationStep>& steps) {
+                                             double diagonal, double spacing, PreparedTarget& out) {
+  std::vector<PreparationStep>& steps = out.steps;
   StepTimer step(steps, "height_field");
   const HeightField field = heightFieldOf(points, normals);
   step.counts()["along_up_share"] = field.alongUpShare;
@@ -229,7 +231,13 @@ std::optional<TriangleSoup> heightFieldProxy(std::span<const glm::vec3> points, 
   if (field.alongUpShare >= kMinHeightFieldShare) {
     TriangleSoup slab = heightFieldSlab(points, field, kSlabDepthShare * diagonal);
     orientOutward(slab);
-    if (!slab.triangles.empty() && acceptable(slab, step.counts())) result = std::move(slab);
+    if (!slab.triangles.empty() && acceptable(slab, step.counts())) {
+      out.proxyOnData = heightFieldDataLabels(slab, field, kSlabDepthShare * diagonal, kHeightFieldGapSpacings * spacing);
+      const std::size_t onData = std::size_t(std::count(out.proxyOnData.begin(), out.proxyOnData.end(), std::uint8_t(1)));
+      step.counts()["triangles_on_data"] = onData;
+      step.counts()["longest_data_edge"] = kHeightFieldGapSpacings * spacing;
+      result = std::move(slab);
+    }
   }
   step.counts()["accepted"] = result.has_value();
   step.close();
@@ -337,7 +345,7 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
     normalStep.counts()["outside_largest_piece"] = estimated.outsideLargestPiece();
     normalStep.close();
     if (double(estimated.outsideLargestPiece()) > kMaxUnorientedShare * double(clean.size())) {
-      if (std::optional<TriangleSoup> slab = heightFieldProxy(clean, estimated.normals, diagonal, out.steps)) {
+      if (std::optional<TriangleSoup> slab = heightFieldProxy(clean, estimated.normals, diagonal, spacing, out)) {
         out.source = ProxySource::HeightField;
         return std::move(*slab);
       }

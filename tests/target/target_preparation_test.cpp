@@ -400,6 +400,20 @@ TEST_CASE("a cloud seen from above is closed as a slab under its own points", "[
   for (const glm::vec3& p : t.proxy.positions) lowest = std::min(lowest, p.z), highest = std::max(highest, p.z);
   CHECK(highest == 3.0f);
   CHECK(lowest < 0.0f);
+  // The roof and the ground are data; the triangles from the roof's edge down to the ground bridge
+  // the unseen wall, and the skirts and bottom are the slab's own.
+  REQUIRE(t.proxyOnData.size() == t.proxy.triangles.size());
+  std::size_t onRoofOrGround = 0, bridging = 0;
+  for (std::size_t f = 0; f < t.proxy.triangles.size(); ++f) {
+    const glm::uvec3 tri = t.proxy.triangles[f];
+    const float z[3] = {t.proxy.positions[tri.x].z, t.proxy.positions[tri.y].z, t.proxy.positions[tri.z].z};
+    const bool level = (z[0] == z[1] && z[1] == z[2]) && (z[0] == 0.0f || z[0] == 3.0f);
+    const bool wall = std::min({z[0], z[1], z[2]}) == 0.0f && std::max({z[0], z[1], z[2]}) == 3.0f;
+    onRoofOrGround += level, bridging += wall;
+    CHECK(int(t.proxyOnData[f]) == int(level));
+  }
+  CHECK(onRoofOrGround > 0);
+  CHECK(bridging > 0);
 }
 
 TEST_CASE("a cloud of closed pieces is not taken for a height field", "[target]") {
