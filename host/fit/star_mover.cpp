@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "fit/face_side.h"
 #include "geometry/triangle_intersection.h"
@@ -148,18 +149,16 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
   const glm::vec3 centre = (a + b + c) / 3.0f;
   const float radius = std::max({glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)});
   std::size_t count = 0;
-  seen_.clear();
-  scene_->forEachFaceNear(centre, radius * (1.0f + 1e-4f) + movedSince_ + 1e-30f, [&](std::uint32_t g) { seen_.push_back(g); });
-  std::sort(seen_.begin(), seen_.end());
-  seen_.erase(std::unique(seen_.begin(), seen_.end()), seen_.end());
-  for (std::uint32_t g : seen_) {
+  if (seenBy_.size() != triangles_.size() || ++query_ == 0) seenBy_.assign(triangles_.size(), 0), query_ = 1;
+  scene_->forEachFaceNear(centre, radius * (1.0f + 1e-4f) + movedSince_ + 1e-30f, [&](std::uint32_t g) {
+    if (std::exchange(seenBy_[g], query_) == query_) return;
     const glm::uvec3 s = triangles_[g];
     bool shares = false;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) shares = shares || t[i] == s[j];
-    if (shares) continue;
+    if (shares) return;
     count += trianglesIntersect(dvec3(a), dvec3(b), dvec3(c), mesh_.surface[s.x], mesh_.surface[s.y], mesh_.surface[s.z]);
-  }
+  });
   return count;
 }
 

@@ -91,7 +91,9 @@ class StarMover {
   LiftedMesh& mesh_;
   const TriangleScene* scene_ = nullptr;
   float movedSince_ = 0.0f;
-  mutable std::vector<std::uint32_t> seen_;
+  // Per face, the query that last saw it (a query may meet one face more than once).
+  mutable std::vector<std::uint32_t> seenBy_;
+  mutable std::uint32_t query_ = 0;
 };
 
 }  // namespace sdm
