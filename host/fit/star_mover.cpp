@@ -2,6 +2,7 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -148,6 +149,8 @@ void StarMover::moveTo(std::uint32_t v, const dvec3& y, const AtlasPoint& at) {
 std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const {
   const glm::vec3 centre = (a + b + c) / 3.0f;
   const float radius = std::max({glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)});
+  const dvec3 da(a), db(b), dc(c);
+  const dvec3 low = glm::min(da, glm::min(db, dc)), high = glm::max(da, glm::max(db, dc));
   std::size_t count = 0;
   if (seenBy_.size() != triangles_.size() || ++query_ == 0) seenBy_.assign(triangles_.size(), 0), query_ = 1;
   scene_->forEachFaceNear(centre, radius * (1.0f + 1e-4f) + movedSince_ + 1e-30f, [&](std::uint32_t g) {
@@ -157,7 +160,11 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) shares = shares || t[i] == s[j];
     if (shares) return;
-    count += trianglesIntersect(dvec3(a), dvec3(b), dvec3(c), mesh_.surface[s.x], mesh_.surface[s.y], mesh_.surface[s.z]);
+    const dvec3 &d = mesh_.surface[s.x], &e = mesh_.surface[s.y], &f = mesh_.surface[s.z];
+    // Boxes apart (strictly: closed triangles that touch intersect): no test needed.
+    const dvec3 otherLow = glm::min(d, glm::min(e, f)), otherHigh = glm::max(d, glm::max(e, f));
+    if (glm::any(glm::lessThan(high, otherLow)) || glm::any(glm::lessThan(otherHigh, low))) return;
+    count += trianglesIntersect(da, db, dc, d, e, f);
   });
   return count;
 }
