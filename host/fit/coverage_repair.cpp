@@ -127,8 +127,9 @@ class StarCoverage {
   void gather(std::uint32_t v) {
     v_ = v;
     star_.clear();
+    ownFace_.clear();
     for (std::uint32_t f : topology_.faces(v))
-      for (std::uint32_t s : samples_.samplesOf(f)) star_.push_back(s);
+      for (std::uint32_t s : samples_.samplesOf(f)) star_.push_back(s), ownFace_.push_back(f);
   }
   std::span<const std::uint32_t> samples() const { return star_; }
 
@@ -141,14 +142,15 @@ class StarCoverage {
         return sum;
     }
     const float reach2 = float(reach_ * reach_);
-    for (std::uint32_t s : star_) {
-      const glm::vec3& p = samples_.point(s);
-      float best = std::numeric_limits<float>::infinity();
-      for (std::uint32_t f : faces) {
-        const glm::uvec3 t = triangles_[f];
-        best = std::min(best, closestPointOnTriangle(p, corner(t.x, moved), corner(t.y, moved), corner(t.z, moved)).distanceSquared);
-        if (best <= reach2) break;
-      }
+    const auto squaredTo = [&](const glm::vec3& p, std::uint32_t f) {
+      const glm::uvec3 t = triangles_[f];
+      return closestPointOnTriangle(p, corner(t.x, moved), corner(t.y, moved), corner(t.z, moved)).distanceSquared;
+    };
+    for (std::size_t i = 0; i < star_.size(); ++i) {
+      const glm::vec3& p = samples_.point(star_[i]);
+      // The face that holds the sample on the sphere is most often its nearest: tried first.
+      float best = squaredTo(p, ownFace_[i]);
+      for (std::size_t k = 0; k < faces.size() && best > reach2; ++k) best = std::min(best, squaredTo(p, faces[k]));
       if (best > reach2 && (sum += sampleArea_ * (std::sqrt(double(best)) - reach_)) >= bound) return sum;
     }
     return sum;
@@ -175,6 +177,7 @@ class StarCoverage {
   double reach_, faceReach_, cap_, sampleArea_;
   std::uint32_t v_ = 0;
   std::vector<std::uint32_t> star_;
+  std::vector<std::uint32_t> ownFace_;  // per gathered sample, the star face that holds it
 };
 
 // Candidates: the star's usual points, and points toward the star's farthest samples.
