@@ -4,6 +4,8 @@
 // resolveParameters() and recorded in the report as "the parameters actually used".
 #include <glm/vec3.hpp>
 
+#include "core/tuning.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -64,11 +66,11 @@ struct FitOptions {
   // sdm's fold-free finish (fold_free_finish.h).
   int finishSweeps = 0;      // 0 = automatic
   int finishPullSweeps = -1; // -1 = automatic
-  double finishLambda = 1.0;
+  double finishLambda = tuning::kRelaxLambda;
   double finishSphereEta = -1.0;  // selections of the learning on the sphere per vertex; -1 = automatic
-  int finishCoverageRounds = 10;  // passes of the coverage repair after the lift (0: none)
-  int finishRefinePasses = 6;     // local refinements around faces still bad after the repairs (0: none)
-  int finishRetries = 2;          // attempts again from a tilted turn while faces are left bad (0: none)
+  int finishCoverageRounds = tuning::kCoverageRepairRounds;  // passes of the coverage repair after the lift (0: none)
+  int finishRefinePasses = tuning::kRefinePasses;  // local refinements around faces still bad after the repairs (0: none)
+  int finishRetries = tuning::kFinishRetries;      // attempts again from a tilted turn while faces are left bad (0: none)
 
   bool verbose = false;
 };

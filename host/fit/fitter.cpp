@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <optional>
 
 #include "core/errors.h"
 #include "fit/competitive_learning.h"
@@ -119,203 +120,269 @@ const char* densityName(DensityMode mode) {
   return "?";
 }
 
+namespace {
+
+// What the methods differ in, besides the steps each runs after the learning.
+struct MethodTraits {
+  WinnerRule winnerRule;
+  bool labels;          // anchor/free labels and Psi
+  bool usesAlpha;       // Psi's weight alpha; plain SOM has none
+  double eta0;          // default selections per pass (x max(control points, vertices))
+  int eta1;             // default restarts after foldovers
+  int energySweeps;     // default energy-minimization sweeps
+};
+
+MethodTraits traitsOf(FitMethod method) {
+  switch (method) {
+    case FitMethod::Sdm: return {WinnerRule::SignedDistance, true, true, 1.0, 0, 0};
+    case FitMethod::Paper: return {WinnerRule::SignedDistance, true, true, 10.0, 5, 20};
+    case FitMethod::Som: return {WinnerRule::Euclidean, false, false, 10.0, 0, 0};
+  }
+  return traitsOf(FitMethod::Sdm);
+}
+
+}  // namespace
+
 FitParameters resolveParameters(const FitOptions& o, std::size_t templateVertices, std::size_t controlPoints) {
+  const MethodTraits traits = traitsOf(o.method);
   FitParameters p{};
   p.epsStart = o.epsStart;
   p.epsEnd = o.epsEnd;
   // Part B.3: sigma counts rings, so it must grow with the mesh's resolution.
   p.sigmaStart = o.sigmaStart.value_or(3.0 * std::sqrt(double(templateVertices) / 2562.0));
   p.sigmaEnd = o.sigmaEnd;
-  p.alpha = o.method == FitMethod::Som ? 0.0 : o.alpha;
-  p.eta0 = o.eta0.value_or(o.method == FitMethod::Sdm ? 1.0 : 10.0);
-  p.eta1 = o.eta1.value_or(o.method == FitMethod::Paper ? 5 : 0);
+  p.alpha = traits.usesAlpha ? o.alpha : 0.0;
+  p.eta0 = o.eta0.value_or(traits.eta0);
+  p.eta1 = o.eta1.value_or(traits.eta1);
   p.selectionsPerPass = boundedSelections(p.eta0, std::max(controlPoints, templateVertices),
                                           controlPoints > templateVertices ? "control points" : "vertices", "--eta0");
   if (o.finishSphereEta > 0.0) boundedSelections(o.finishSphereEta, templateVertices, "vertices", "--finish-sphere-eta");
   p.batch = o.batch;
   p.w = o.w;
   p.thetaE = o.thetaE;
-  p.energySweeps = o.energySweeps > 0 ? o.energySweeps : (o.method == FitMethod::Paper ? 20 : 0);
+  p.energySweeps = o.energySweeps > 0 ? o.energySweeps : traits.energySweeps;
   return p;
 }
 
-FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBackend& backend, ProgressSink& progress) {
-  const auto fitStarted = Clock::now();
-  const TargetSurface& target = *problem.target;
-  const ControlPoints& control = target.controlPoints();
-  const std::size_t n = problem.start.size();
-  FitParameters params = resolveParameters(options, n, control.size());
-  const DensityMode density = resolvedDensity(options.density, options.method, target.isPointCloud());
-  params.zeta = options.zetaEdges * target.meanEdgeLength();
-  params.tau = options.tauSpacings * target.meanControlSpacing();
+namespace {
 
-  nlohmann::json report;
-  nlohmann::json phases = nlohmann::json::object();
-  auto setupStarted = Clock::now();
-  const MeshTopology topology(n, problem.triangles);
-  backend.bind(topology, problem.triangles, problem.start);
+// One fit in progress: what every method reads (the problem, the resolved parameters, the
+// learning's inputs), the mesh as it moves, and the report as it grows.
+struct FitRun {
+  FitRun(const FitProblem& fitProblem, const FitOptions& fitOptions, FitBackend& fitBackend, ProgressSink& sink)
+      : problem(fitProblem), options(fitOptions), backend(fitBackend), progress(sink), target(*problem.target),
+        n(problem.start.size()), params(resolveParameters(options, n, target.controlPoints().size())),
+        density(resolvedDensity(options.density, options.method, target.isPointCloud())), topology(n, problem.triangles) {
+    params.zeta = options.zetaEdges * target.meanEdgeLength();
+    params.tau = options.tauSpacings * target.meanControlSpacing();
+    backend.bind(topology, problem.triangles, problem.start);
+    controlGrid.build(target.controlPoints().positions, float(std::max(params.tau, 1e-12)));
+    for (const ResolvedFeature& f : problem.features) {
+      featurePoints.push_back(f.point);
+      featureNormals.push_back(f.normal);
+      features.push_back({f.vertex, std::nullopt, f.point});
+    }
+    weights = selectionWeights(target, options, features.size(), nullptr);
+    sampler.emplace(weights);
+    state.positions = problem.start;
+    state.anchored.assign(n, 0);  // step 1: every vertex starts free
+    const ControlPoints& control = target.controlPoints();
+    state.hint.assign(n, control.faces.empty() ? 0u : control.faces[0]);
+  }
+
+  LearningContext context() const {
+    return {topology, target, backend, controlGrid, *sampler, features, featurePoints, featureNormals};
+  }
+
+  const FitProblem& problem;
+  const FitOptions& options;
+  FitBackend& backend;
+  ProgressSink& progress;
+  const TargetSurface& target;
+  const std::size_t n;
+  FitParameters params;
+  const DensityMode density;
+  const MeshTopology topology;
   PointGrid controlGrid;
-  controlGrid.build(control.positions, float(std::max(params.tau, 1e-12)));
   std::vector<glm::vec3> featurePoints, featureNormals;
   std::vector<FeaturePair> features;
-  std::vector<std::uint8_t> fixed(n, 0);
-  for (const ResolvedFeature& f : problem.features) {
-    featurePoints.push_back(f.point);
-    featureNormals.push_back(f.normal);
-    features.push_back({f.vertex, std::nullopt, f.point});
-  }
-  const std::vector<double> weights = selectionWeights(target, options, features.size(), nullptr);
-  // The finish's map of the target onto the sphere depends on the target only: it is computed on
-  // a thread of its own while the learning runs (much of it is sequential), in silence. With one
-  // thread asked for, it waits for the finish instead.
-  std::future<TargetSphereMap> targetMap;
-  if (options.method == FitMethod::Sdm && !target.isPointCloud())
-    targetMap = std::async(options.threads == 1 ? std::launch::deferred : std::launch::async, [&target] {
-      SilentProgress silent;
-      return targetSphereMap(target, silent);
-    });
-  const WeightedSampler sampler(weights);
-  const LearningContext context{topology, target, backend, controlGrid, sampler, features, featurePoints, featureNormals};
-  phases["setup"] = secondsSince(setupStarted);
-
+  std::vector<double> weights;  // per control point, then per feature point
+  std::optional<WeightedSampler> sampler;
   LearningState state;
-  state.positions = problem.start;
-  state.anchored.assign(n, 0);  // step 1: every vertex starts free
-  state.hint.assign(n, control.faces.empty() ? 0u : control.faces[0]);
+  std::optional<FinishReport> finish;
+  nlohmann::json report;
+  nlohmann::json phases = nlohmann::json::object();
+};
 
+// Steps 2-8: learning passes; with `restartOnFolds` (the paper's step 8) foldovers restart it with
+// shrunken schedules (eq. 14), at most eta1 times.
+void learn(FitRun& run, bool restartOnFolds) {
+  const MethodTraits traits = traitsOf(run.options.method);
   LearningConfig config;
-  config.winnerRule = options.method == FitMethod::Som ? WinnerRule::Euclidean : WinnerRule::SignedDistance;
-  config.labels = options.method != FitMethod::Som;
-  config.selections = params.selectionsPerPass;
-  config.batch = params.batch;
-  config.zeta = float(params.zeta);
-  config.tau = float(params.tau);
-  config.alpha = float(params.alpha);
+  config.winnerRule = traits.winnerRule;
+  config.labels = traits.labels;
+  config.selections = run.params.selectionsPerPass;
+  config.batch = run.params.batch;
+  config.zeta = float(run.params.zeta);
+  config.tau = float(run.params.tau);
+  config.alpha = float(run.params.alpha);
 
-  Random random(options.seed);
-  LearningSchedule schedule{params.epsStart, params.epsEnd, params.sigmaStart, params.sigmaEnd};
+  const LearningContext context = run.context();
+  Random random(run.options.seed);
+  LearningSchedule schedule{run.params.epsStart, run.params.epsEnd, run.params.sigmaStart, run.params.sigmaEnd};
   nlohmann::json passes = nlohmann::json::array();
-  const auto learningStarted = Clock::now();
+  const auto started = Clock::now();
   int restarts = 0;
-  const float foldReach = 2.0f * target.meanEdgeLength();
+  const float foldReach = 2.0f * run.target.meanEdgeLength();
   for (;;) {
-    const PassStatistics stats = runLearningPass(context, state, schedule, config, random, progress);
+    const PassStatistics stats = runLearningPass(context, run.state, schedule, config, random, run.progress);
     nlohmann::json pass = passJson(stats);
     pass["eps"] = {schedule.epsStart, schedule.epsEnd};
     pass["sigma"] = {schedule.sigmaStart, schedule.sigmaEnd};
-    if (options.method == FitMethod::Paper) {
-      // Step 8: foldovers restart the learning with shrunken schedules (eq. 14).
-      const auto folded = foldedVertices(topology, problem.triangles, state.positions, foldReach);
-      pass["folded_vertices"] = folded.size();
+    if (!restartOnFolds) {
       passes.push_back(pass);
-      if (folded.empty() || restarts >= params.eta1) break;
-      ++restarts;
-      schedule.epsStart *= options.restartFactor;
-      schedule.epsEnd *= options.restartFactor;
-      schedule.sigmaStart *= options.restartFactor;
-      schedule.sigmaEnd *= options.restartFactor;
-      continue;
+      break;
     }
+    const auto folded = foldedVertices(run.topology, run.problem.triangles, run.state.positions, foldReach);
+    pass["folded_vertices"] = folded.size();
     passes.push_back(pass);
-    break;
+    if (folded.empty() || restarts >= run.params.eta1) break;
+    ++restarts;
+    schedule.epsStart *= run.options.restartFactor;
+    schedule.epsEnd *= run.options.restartFactor;
+    schedule.sigmaStart *= run.options.restartFactor;
+    schedule.sigmaEnd *= run.options.restartFactor;
   }
-  progress.done("learning");
-  phases["learning"] = secondsSince(learningStarted);
-  report["learning"] = {{"passes", passes}, {"restarts", restarts}};
+  run.progress.done("learning");
+  run.phases["learning"] = secondsSince(started);
+  run.report["learning"] = {{"passes", passes}, {"restarts", restarts}};
+}
 
-  const auto colours = colourVertices(topology);
-  if (options.method == FitMethod::Paper) {
-    // Steps 9-10: energy minimization until D is small enough.
-    const auto energyStarted = Clock::now();
-    nlohmann::json sweeps = nlohmann::json::array();
-    const double edge2 = double(target.meanEdgeLength()) * target.meanEdgeLength();
-    for (int s = 0; s < params.energySweeps; ++s) {
-      const EnergySweep sweep = energySweep(topology, problem.triangles, target, backend, colours, float(params.w), false,
-                                            fixed, state.positions, state.hint);
-      sweeps.push_back({{"moved", sweep.moved}, {"D_before", sweep.dBefore}, {"D_after", sweep.dAfter}});
-      progress.step("energy", double(s + 1) / params.energySweeps);
-      if (sweep.dAfter / (double(n) * edge2) < params.thetaE || sweep.moved == 0) break;
-    }
-    progress.done("energy");
-    phases["energy"] = secondsSince(energyStarted);
-    report["energy"] = {{"sweeps", sweeps}};
+// Steps 9-10 of the paper: energy minimization until D is small enough.
+void minimizeEnergy(FitRun& run) {
+  const auto started = Clock::now();
+  const auto colours = colourVertices(run.topology);
+  std::vector<std::uint8_t> fixed(run.n, 0);
+  nlohmann::json sweeps = nlohmann::json::array();
+  const double edge2 = double(run.target.meanEdgeLength()) * run.target.meanEdgeLength();
+  for (int s = 0; s < run.params.energySweeps; ++s) {
+    const EnergySweep sweep = energySweep(run.topology, run.problem.triangles, run.target, run.backend, colours,
+                                          float(run.params.w), false, fixed, run.state.positions, run.state.hint);
+    sweeps.push_back({{"moved", sweep.moved}, {"D_before", sweep.dBefore}, {"D_after", sweep.dAfter}});
+    run.progress.step("energy", double(s + 1) / run.params.energySweeps);
+    if (sweep.dAfter / (double(run.n) * edge2) < run.params.thetaE || sweep.moved == 0) break;
   }
+  run.progress.done("energy");
+  run.phases["energy"] = secondsSince(started);
+  run.report["energy"] = {{"sweeps", sweeps}};
+}
 
-  if (options.method == FitMethod::Sdm && !target.isPointCloud()) {
-    const auto finishStarted = Clock::now();
-    std::vector<FinishFeature> finishFeatures;
-    for (const ResolvedFeature& f : problem.features) finishFeatures.push_back({f.vertex, f.point});
-    FinishOptions finishOptions;
-    if (options.finishSweeps > 0) finishOptions.sweeps = options.finishSweeps;
-    if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
-    finishOptions.lambda = options.finishLambda;
-    // The second learning is what carries a non-uniform density onto the target; with uniform
-    // density it is off (docs/fitting.md, step 3).
-    finishOptions.sphereEta = options.finishSphereEta >= 0.0 ? options.finishSphereEta
-                                                             : (density == DensityMode::Curvature ? 4.0 : 0.0);
-    finishOptions.seed = options.seed;
-    finishOptions.coverageRepairRounds = options.finishCoverageRounds;
-    finishOptions.refinePasses = options.finishRefinePasses;
-    finishOptions.retries = options.finishRetries;
-    const TargetSphereMap map = targetMap.get();
-    finishOptions.targetMap = &map;
-    finishOptions.sphereSigma = std::min(params.sigmaStart, 4.0);  // the start is already laid out globally
-    const std::vector<double> controlWeights(weights.begin(), weights.begin() + std::ptrdiff_t(control.size()));
-    finishOptions.selectionWeights = controlWeights;
-    std::vector<double> targetDensity;
-    nlohmann::json featureDensity;
-    if (density == DensityMode::Curvature) targetDensity = curvatureDensity(target, options.beta);
-    if (density == DensityMode::Feature) {
-      std::vector<double> feature = featureSizeDensity(target, problem.triangles.size());
-      const std::size_t denser = std::size_t(std::count_if(feature.begin(), feature.end(), [](double d) { return d > 1.0; }));
-      featureDensity = {{"denser_target_vertices", denser}, {"max", *std::max_element(feature.begin(), feature.end())}};
-      // Nowhere thin: exactly the uniform fit (not one with factors of 1 that differ in the last bit).
-      if (denser > 0) targetDensity = std::move(feature);
-    }
-    finishOptions.targetDensity = targetDensity;
-    FinishResult finished = foldFreeFinish(problem.rest, problem.triangles, topology, state.positions, target,
-                                           finishFeatures, finishOptions, progress);
-    state.positions = std::move(finished.positions);
-    phases["finish"] = secondsSince(finishStarted);
-    report["finish"] = finished.report;
-    if (!featureDensity.is_null()) report["finish"]["feature_density"] = featureDensity;
-    report["finish"]["parameters"] = {{"sweeps", finishOptions.sweeps},
-                                      {"pull_sweeps", finishOptions.pullSweeps},
-                                      {"lambda", finishOptions.lambda},
-                                      {"sphere_eta", finishOptions.sphereEta},
-                                      {"flip_repair_rounds", finishOptions.flipRepairRounds},
-                                      {"coverage_repair_rounds", finishOptions.coverageRepairRounds},
-                                      {"refine_passes", finishOptions.refinePasses},
-                                      {"retries", finishOptions.retries}};
-    std::fill(state.anchored.begin(), state.anchored.end(), std::uint8_t(1));
-  } else if (options.method == FitMethod::Sdm) {
-    // A point cloud has no faces to map onto the sphere: untangle on its local planes instead.
-    const auto finishStarted = Clock::now();
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
-      const TargetPoint p = target.closest(state.positions[v]);
-      state.positions[v] = p.point;
-      state.hint[v] = p.face;
-    });
-    for (const ResolvedFeature& f : problem.features) {
-      state.positions[f.vertex] = f.point;
-      state.hint[f.vertex] = target.closest(f.point).face;
-      fixed[f.vertex] = 1;
-    }
-    const ReferenceShapes reference = referenceShapes(problem.rest, problem.triangles, target.area());
-    UntangleOptions untangleOptions;
-    const UntangleResult untangled = untangleOnSurface(topology, problem.triangles, target, reference, fixed,
-                                                       state.positions, state.hint, untangleOptions, progress);
-    progress.done("untangling");
-    phases["finish"] = secondsSince(finishStarted);
-    report["finish"] = {{"sweeps", untangled.sweeps},
-                        {"inverted_before", untangled.invertedBefore},
-                        {"inverted_after", untangled.invertedAfter},
-                        {"seconds", untangled.seconds}};
-    std::fill(state.anchored.begin(), state.anchored.end(), std::uint8_t(1));
+// sdm's finish on a mesh target: the fold-free finish through the sphere maps.
+void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
+  const auto started = Clock::now();
+  const FitOptions& options = run.options;
+  std::vector<FinishFeature> finishFeatures;
+  for (const ResolvedFeature& f : run.problem.features) finishFeatures.push_back({f.vertex, f.point});
+  FinishOptions finishOptions;
+  if (options.finishSweeps > 0) finishOptions.sweeps = options.finishSweeps;
+  if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
+  finishOptions.lambda = options.finishLambda;
+  // The second learning is what carries a non-uniform density onto the target; with uniform
+  // density it is off (docs/fitting.md, step 3).
+  finishOptions.sphereEta = options.finishSphereEta >= 0.0 ? options.finishSphereEta
+                                                           : (run.density == DensityMode::Curvature ? 4.0 : 0.0);
+  finishOptions.seed = options.seed;
+  finishOptions.coverageRepairRounds = options.finishCoverageRounds;
+  finishOptions.refinePasses = options.finishRefinePasses;
+  finishOptions.retries = options.finishRetries;
+  const TargetSphereMap map = targetMap.get();
+  finishOptions.targetMap = &map;
+  finishOptions.sphereSigma = std::min(run.params.sigmaStart, 4.0);  // the start is already laid out globally
+  const std::size_t controlCount = run.target.controlPoints().size();
+  const std::vector<double> controlWeights(run.weights.begin(), run.weights.begin() + std::ptrdiff_t(controlCount));
+  finishOptions.selectionWeights = controlWeights;
+  std::vector<double> targetDensity;
+  nlohmann::json featureDensity;
+  if (run.density == DensityMode::Curvature) targetDensity = curvatureDensity(run.target, options.beta);
+  if (run.density == DensityMode::Feature) {
+    std::vector<double> feature = featureSizeDensity(run.target, run.problem.triangles.size());
+    const std::size_t denser = std::size_t(std::count_if(feature.begin(), feature.end(), [](double d) { return d > 1.0; }));
+    featureDensity = {{"denser_target_vertices", denser}, {"max", *std::max_element(feature.begin(), feature.end())}};
+    // Nowhere thin: exactly the uniform fit (not one with factors of 1 that differ in the last bit).
+    if (denser > 0) targetDensity = std::move(feature);
   }
+  finishOptions.targetDensity = targetDensity;
+  FinishResult finished = foldFreeFinish(run.problem.rest, run.problem.triangles, run.topology, run.state.positions,
+                                         run.target, finishFeatures, finishOptions, run.progress);
+  run.state.positions = std::move(finished.positions);
+  run.phases["finish"] = secondsSince(started);
+  run.report["finish"] = finished.report.toJson();
+  if (!featureDensity.is_null()) run.report["finish"]["feature_density"] = featureDensity;
+  run.finish = std::move(finished.report);
+  std::fill(run.state.anchored.begin(), run.state.anchored.end(), std::uint8_t(1));
+}
 
-  report["method"] = methodName(options.method);
-  report["seed"] = options.seed;
+// sdm's finish on a point cloud, which has no faces to map onto the sphere: untangling on its
+// local planes.
+void finishOnCloud(FitRun& run) {
+  const auto started = Clock::now();
+  LearningState& state = run.state;
+  tbb::parallel_for(std::size_t(0), run.n, [&](std::size_t v) {
+    const TargetPoint p = run.target.closest(state.positions[v]);
+    state.positions[v] = p.point;
+    state.hint[v] = p.face;
+  });
+  std::vector<std::uint8_t> fixed(run.n, 0);
+  for (const ResolvedFeature& f : run.problem.features) {
+    state.positions[f.vertex] = f.point;
+    state.hint[f.vertex] = run.target.closest(f.point).face;
+    fixed[f.vertex] = 1;
+  }
+  const ReferenceShapes reference = referenceShapes(run.problem.rest, run.problem.triangles, run.target.area());
+  UntangleOptions untangleOptions;
+  const UntangleResult untangled = untangleOnSurface(run.topology, run.problem.triangles, run.target, reference, fixed,
+                                                     state.positions, state.hint, untangleOptions, run.progress);
+  run.progress.done("untangling");
+  run.phases["finish"] = secondsSince(started);
+  run.report["finish"] = {{"sweeps", untangled.sweeps},
+                          {"inverted_before", untangled.invertedBefore},
+                          {"inverted_after", untangled.invertedAfter},
+                          {"seconds", untangled.seconds}};
+  std::fill(state.anchored.begin(), state.anchored.end(), std::uint8_t(1));
+}
+
+// --method sdm: the learning once, then the fold-free finish. The target's sphere map depends on
+// the target only: it is computed on a thread of its own while the learning runs (much of it is
+// sequential), in silence; with one thread asked for, it waits for the finish instead.
+void runSdm(FitRun& run) {
+  if (run.target.isPointCloud()) {
+    learn(run, false);
+    finishOnCloud(run);
+    return;
+  }
+  std::future<TargetSphereMap> targetMap =
+      std::async(run.options.threads == 1 ? std::launch::deferred : std::launch::async, [&target = run.target] {
+        SilentProgress silent;
+        return targetSphereMap(target, silent);
+      });
+  learn(run, false);
+  finishOnMesh(run, targetMap);
+}
+
+// --method paper: the published algorithm, restarts after foldovers and energy minimization.
+void runPaper(FitRun& run) {
+  learn(run, true);
+  minimizeEnergy(run);
+}
+
+// --method som: plain Kohonen, one pass.
+void runSom(FitRun& run) { learn(run, false); }
+
+FitOutcome conclude(FitRun& run, Clock::time_point started) {
+  const FitParameters& params = run.params;
+  nlohmann::json& report = run.report;
+  report["method"] = methodName(run.options.method);
+  report["seed"] = run.options.seed;
   report["parameters"] = {{"eps_start", params.epsStart},   {"eps_end", params.epsEnd},
                           {"sigma_start", params.sigmaStart}, {"sigma_end", params.sigmaEnd},
                           {"alpha", params.alpha},          {"eta0", params.eta0},
@@ -324,20 +391,36 @@ FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBacke
                           {"zeta", params.zeta},            {"tau", params.tau},
                           {"w", params.w},                  {"theta_e", params.thetaE},
                           {"energy_sweeps", params.energySweeps},
-                          {"density", densityName(density)},
-                          {"beta", options.beta},           {"control_points", control.size()},
-                          {"features", problem.features.size()}};
-  phases["total"] = secondsSince(fitStarted);
-  report["phases"] = phases;
+                          {"density", densityName(run.density)},
+                          {"beta", run.options.beta},       {"control_points", run.target.controlPoints().size()},
+                          {"features", run.problem.features.size()}};
+  run.phases["total"] = secondsSince(started);
+  report["phases"] = run.phases;
   nlohmann::json kernels = nlohmann::json::object();
-  for (const auto& [job, ms] : backend.timings()) kernels[job] = ms / 1000.0;
-  report["backend"] = {{"name", backend.name()}, {"device", backend.device()}, {"kernel_seconds", kernels}};
+  for (const auto& [job, ms] : run.backend.timings()) kernels[job] = ms / 1000.0;
+  report["backend"] = {{"name", run.backend.name()}, {"device", run.backend.device()}, {"kernel_seconds", kernels}};
 
   FitOutcome outcome;
-  outcome.positions = std::move(state.positions);
-  outcome.anchored = std::move(state.anchored);
+  outcome.positions = std::move(run.state.positions);
+  outcome.anchored = std::move(run.state.anchored);
+  outcome.finish = std::move(run.finish);
   outcome.report = std::move(report);
   return outcome;
+}
+
+}  // namespace
+
+FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBackend& backend, ProgressSink& progress) {
+  const auto started = Clock::now();
+  const auto setupStarted = Clock::now();
+  FitRun run(problem, options, backend, progress);
+  run.phases["setup"] = secondsSince(setupStarted);
+  switch (options.method) {
+    case FitMethod::Sdm: runSdm(run); break;
+    case FitMethod::Paper: runPaper(run); break;
+    case FitMethod::Som: runSom(run); break;
+  }
+  return conclude(run, started);
 }
 
 }  // namespace sdm

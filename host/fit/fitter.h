@@ -3,11 +3,13 @@
 // minimization, or sdm's fold-free finish, with a JSON report of what was done and how long it took.
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "core/progress.h"
 #include "fit/fit_backend.h"
+#include "fit/finish_report.h"
 #include "fit/fit_options.h"
 #include "fit/target_surface.h"
 
@@ -32,6 +34,7 @@ struct FitOutcome {
   std::vector<glm::vec3> positions;  // welded
   std::vector<std::uint8_t> anchored;
   nlohmann::json report;             // "parameters", "phases", "learning", "finish", ...
+  std::optional<FinishReport> finish;  // the fold-free finish's stages (--method sdm onto a mesh)
 };
 
 /// The parameters actually used for this mesh size. Throws InputError, naming --eta0 or

@@ -17,53 +17,42 @@
 //     flipped or crossing (flip_repair.h), parts of the target no face comes near and faces that
 //     stand off it (coverage_repair.h, never adding a flip or a crossing), then smaller faces
 //     around what is still bad (local_refinement.h, kept only when it leaves fewer bad faces).
-#include <nlohmann/json.hpp>
-
+// Steps 3-6 are one attempt; while it leaves faces bad it is run again from a tilted turn.
+// finish_stages.h has each stage; finish_report.h what they report.
 #include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "core/progress.h"
+#include "core/tuning.h"
+#include "fit/finish_report.h"
+#include "fit/finish_stages.h"
+#include "fit/sphere_maps.h"
 #include "fit/target_surface.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {
 
-struct FinishFeature {
-  std::uint32_t vertex;
-  glm::vec3 point;
-};
-
-/// The target's map onto the sphere that the finish works through: radial projection when that is
-/// one-to-one and spreads area nearly evenly, else the progressive embedding. It depends on the
-/// target only, so the fitter computes it while the learning runs.
-struct TargetSphereMap {
-  std::vector<glm::dvec3> sphere;  // per target vertex
-  bool radial = false;
-  double seconds = 0.0;
-};
-TargetSphereMap targetSphereMap(const TargetSurface& target, ProgressSink& progress);
-
 struct FinishOptions {
-  double sphereEta = 0.0;    // selections of the learning on the sphere, per template vertex (0: none)
-  double sphereSigma = 3.0;  // its starting neighbourhood width (rings)
+  double sphereEta = 0.0;  // selections of the learning on the sphere, per template vertex (0: none)
+  double sphereSigma = tuning::kSphereLearningSigma;  // its starting neighbourhood width (rings)
   std::uint64_t seed = 1;
   std::span<const double> selectionWeights;  // per control point (uniform or eq. 19)
-  int sweeps = 20;           // relaxation sweeps on the target afterwards
-  int pullSweeps = 0;        // the pull toward the 3D learning's correspondences fades over these
-  double lambda = 1.0;
-  int flipRepairRounds = 40; // passes over the vertices of faces still flipped or intersecting after the lift (0: none); it stops early once a pass moves nothing
-  int refinePasses = 6;      // local refinements around faces the flip repair leaves bad (0: none)
-  int coverageRepairRounds = 10;  // passes over the vertices around parts of the target left uncovered (0: none)
+  int sweeps = tuning::kRelaxSweeps;  // relaxation sweeps on the target
+  int pullSweeps = 0;                 // the pull toward the learning's correspondences fades over these
+  double lambda = tuning::kRelaxLambda;  // the relaxation's area weight
+  int flipRepairRounds = tuning::kFlipRepairRounds;  // 0: no flip repair (and no refinement)
+  int refinePasses = tuning::kRefinePasses;
+  int coverageRepairRounds = tuning::kCoverageRepairRounds;  // 0: no coverage repair
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
   const TargetSphereMap* targetMap = nullptr;  // computed by the finish when not given
-  int retries = 2;           // attempts again from a tilted turn while faces are left flipped or crossing (0: none)
+  int retries = tuning::kFinishRetries;
 };
 
 struct FinishResult {
   std::vector<glm::vec3> positions;
-  nlohmann::json report;
+  FinishReport report;
 };
 
 FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles,

@@ -1,5 +1,6 @@
 // README's table of option ranges says what `sdm CMD --help` says (which prints the ranges the
-// checks use), row for row, and lists every option that has a range.
+// checks use, and the defaults of the options that print theirs), row for row, and lists every
+// option that has a range.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -14,42 +15,56 @@ using namespace sdm::test;
 
 namespace {
 
-using Ranges = std::map<std::pair<std::string, std::string>, std::string>;  // (command, option) -> range
+using Option = std::pair<std::string, std::string>;  // (command, option)
+using Ranges = std::map<Option, std::string>;         // -> range
 
-// Rows "| `fit` | `--eta0` | 0.001 to 1000 | 1 |" of README's "Option ranges" table.
-Ranges readmeRanges() {
+// Rows "| `fit` | `--eta0` | 0.001 to 1000 | 1 |" of README's "Option ranges" table: the ranges,
+// and in `defaults` the last column.
+Ranges readmeRanges(std::map<Option, std::string>& defaults) {
   std::istringstream readme(readFile(std::filesystem::path(SDM_SOURCE_DIR) / "README.md"));
-  const std::regex row(R"(^\| `([a-z]+)` \| `(--[a-z0-9-]+)` \| ([^|]+?) \| [^|]+\|$)");
+  const std::regex row(R"(^\| `([a-z]+)` \| `(--[a-z0-9-]+)` \| ([^|]+?) \| ([^|]+?) \|$)");
   Ranges ranges;
   std::string line;
   std::smatch m;
   while (std::getline(readme, line))
-    if (std::regex_match(line, m, row)) ranges[{m[1], m[2]}] = m[3];
+    if (std::regex_match(line, m, row)) ranges[{m[1], m[2]}] = m[3], defaults[{m[1], m[2]}] = m[4];
   return ranges;
 }
 
-// Help lines "  --eta0 FLOAT:0.001 to 1000  Selections ..." (CLI11 writes TYPE:range).
-Ranges helpRanges(const std::string& command) {
+// Help lines "  --eta0 FLOAT:0.001 to 1000  Selections ..." (CLI11 writes TYPE:range, then
+// "=default" for an option that prints its default: those land in `defaults`).
+Ranges helpRanges(const std::string& command, std::map<Option, std::string>& defaults) {
   const CommandResult help = runSdm(command + " --help");
   REQUIRE(help.exitCode == 0);
-  const std::regex option(R"((--[a-z0-9-]+) [A-Z]+:(.*? to \S+))");
+  const std::regex option(R"((--[a-z0-9-]+) [A-Z]+:(.*? to [^\s=]+)(=(\S+))?)");
   Ranges ranges;
   std::istringstream lines(help.out);
   std::string line;
   std::smatch m;
   while (std::getline(lines, line))
-    if (std::regex_search(line, m, option)) ranges[{command, m[1]}] = m[2];
+    if (std::regex_search(line, m, option)) {
+      ranges[{command, m[1]}] = m[2];
+      if (m[4].matched) defaults[{command, m[1]}] = m[4];
+    }
   return ranges;
 }
 
 }  // namespace
 
 TEST_CASE("README's option ranges are the ones sdm checks", "[cli][options][docs]") {
-  const Ranges documented = readmeRanges();
+  std::map<Option, std::string> documentedDefaults, printedDefaults;
+  const Ranges documented = readmeRanges(documentedDefaults);
   REQUIRE(documented.size() > 20);
   Ranges checked;
   for (const char* command : {"fit", "eval", "render", "primitive", "convert", "info", "devices"})
-    for (const auto& [key, range] : helpRanges(command)) checked[key] = range;
+    for (const auto& [key, range] : helpRanges(command, printedDefaults)) checked[key] = range;
+  // A default the code prints (from the one place it is defined) is the README's.
+  CHECK(printedDefaults.size() >= 4);
+  for (const auto& [key, value] : printedDefaults) {
+    INFO("sdm " << key.first << " --help: " << key.second << " default " << value);
+    REQUIRE(documentedDefaults.count(key) == 1);
+    CHECK(documentedDefaults.at(key) == value);
+  }
   for (const auto& [key, range] : documented) {
     INFO("README: " << key.first << " " << key.second << " " << range);
     REQUIRE(checked.count(key) == 1);

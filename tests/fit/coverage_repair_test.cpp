@@ -12,21 +12,23 @@ TEST_CASE("the coverage repair brings the cut-off tips of thin parts back", "[fi
   FitOptions options;
   options.seed = 1;
   const test::FitRun run = test::runFitJob("sphere:L3", test::cgalMesh("cow").string(), options);
-  const nlohmann::json& coverage = run.outcome.report["finish"]["coverage_repair"];
-  const nlohmann::json& flips = run.outcome.report["finish"]["flip_repair"];
-  INFO(coverage.dump());
-  INFO(flips.dump());
-  const std::size_t before = coverage["uncovered_before"], after = coverage["uncovered_after"];
+  INFO(run.outcome.report["finish"].dump());
+  REQUIRE(run.outcome.finish);
+  REQUIRE(run.outcome.finish->chosen.repairs.coverage);
+  REQUIRE(run.outcome.finish->chosen.repairs.flips);
+  const CoverageRepairResult& coverage = *run.outcome.finish->chosen.repairs.coverage;
+  const FlipRepairResult& flips = *run.outcome.finish->chosen.repairs.flips;
+  const std::size_t before = coverage.uncoveredBefore, after = coverage.uncoveredAfter;
   // The lift alone leaves at least a tenth of the samples beyond reach (0.7 % of the diagonal).
-  REQUIRE(before * 10 >= coverage["samples"].get<std::size_t>());
+  REQUIRE(before * 10 >= coverage.samples);
   CHECK(after * 3 <= before);
-  CHECK(coverage["moves"].get<std::size_t>() > 0);
+  CHECK(coverage.moves > 0);
   // What `sdm eval` then measures, on its own samples.
   CHECK(run.quality.coverage >= 0.98);
   CHECK(run.quality.outputToTarget.p95 <= 0.006 * run.quality.targetDiagonal);
   // The report's flip figures are what `sdm eval` finds on the output.
-  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == flips["flipped_after"].get<std::size_t>());
-  CHECK(run.quality.selfIntersectingPairs == flips["intersecting_after"].get<std::size_t>());
+  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == flips.flippedAfter);
+  CHECK(run.quality.selfIntersectingPairs == flips.intersectingAfter);
   CHECK(run.quality.flippedFaces <= 4);
   // Still a lift: every vertex on the target.
   for (const glm::vec3& p : run.outcome.positions)

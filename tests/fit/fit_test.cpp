@@ -92,7 +92,8 @@ TEST_CASE("feature constraints end on their points", "[fit]") {
   for (const ResolvedFeature& f : run.prepared.problem.features)
     CHECK(glm::length(run.outcome.positions[f.vertex] - f.point) <= 1e-4 * diagonal);
   CHECK(run.quality.flippedFaces == 0);
-  CHECK(run.outcome.report["finish"]["features_forced"] == 0);
+  REQUIRE(run.outcome.finish);
+  CHECK(run.outcome.finish->featuresForced == 0);
 }
 
 TEST_CASE("paper and som methods run and report", "[fit]") {

@@ -31,16 +31,18 @@ TEST_CASE("the repair after the lift removes flipped and self-intersecting faces
   FitOptions options;
   options.seed = 1;
   const test::FitRun run = test::runFitJob("sphere:L3", test::cgalMesh("cow").string(), options);
-  const nlohmann::json& repair = run.outcome.report["finish"]["flip_repair"];
-  INFO(repair.dump());
-  const std::size_t flippedBefore = repair["flipped_before"], flippedAfter = repair["flipped_after"];
-  const std::size_t crossingBefore = repair["intersecting_before"], crossingAfter = repair["intersecting_after"];
+  REQUIRE(run.outcome.finish);
+  REQUIRE(run.outcome.finish->chosen.repairs.flips);
+  const FlipRepairResult& repair = *run.outcome.finish->chosen.repairs.flips;
+  INFO(run.outcome.report["finish"]["flip_repair"].dump());
+  const std::size_t flippedBefore = repair.flippedBefore, flippedAfter = repair.flippedAfter;
+  const std::size_t crossingBefore = repair.intersectingBefore, crossingAfter = repair.intersectingAfter;
   // The lift alone leaves dozens of each on this case.
   REQUIRE(flippedBefore >= 10);
   REQUIRE(crossingBefore >= 10);
   CHECK(flippedAfter * 4 <= flippedBefore);
   CHECK(crossingAfter * 4 <= crossingBefore);
-  CHECK(repair["moves"].get<std::size_t>() > 0);
+  CHECK(repair.moves > 0);
   // What it reports is what the evaluation finds (it counts degenerate faces with the flipped).
   CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == flippedAfter);
   CHECK(run.quality.selfIntersectingPairs == crossingAfter);
@@ -56,14 +58,15 @@ TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[
   options.seed = 4;
   options.finishRetries = 0;
   const test::FitRun run = test::runFitJob("sphere:L4", test::cgalMesh("cow").string(), options);
-  const nlohmann::json& surface = run.outcome.report["finish"]["surface_repair"];
-  INFO(surface.dump());
-  REQUIRE(surface.is_object());
-  CHECK(surface["moves"].get<std::size_t>() > 0);
-  CHECK(surface["flipped_after"].get<std::size_t>() <= surface["flipped_before"].get<std::size_t>());
-  CHECK(surface["intersecting_after"].get<std::size_t>() <= surface["intersecting_before"].get<std::size_t>());
-  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == surface["flipped_after"].get<std::size_t>());
-  CHECK(run.quality.selfIntersectingPairs == surface["intersecting_after"].get<std::size_t>());
+  REQUIRE(run.outcome.finish);
+  INFO(run.outcome.report["finish"].dump());
+  REQUIRE(run.outcome.finish->chosen.repairs.surface);
+  const SurfaceRepairStage& surface = *run.outcome.finish->chosen.repairs.surface;
+  CHECK(surface.moves > 0);
+  CHECK(surface.flippedAfter <= surface.flippedBefore);
+  CHECK(surface.intersectingAfter <= surface.intersectingBefore);
+  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == surface.flippedAfter);
+  CHECK(run.quality.selfIntersectingPairs == surface.intersectingAfter);
   for (const glm::vec3& p : run.outcome.positions) CHECK(run.prepared.target->closest(p).distance <= 1e-5f * run.quality.targetDiagonal);
 }
 
@@ -76,9 +79,9 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   options.finishRefinePasses = 0;  // the retries are under test, not what they run
   options.finishCoverageRounds = 0;
   const test::FitRun run = test::runFitJob("sphere:L2", target, options);
-  const nlohmann::json& attempts = run.outcome.report["finish"]["attempts"];
-  INFO(attempts.dump());
-  const std::vector<std::size_t> bad = attempts["bad_faces"];
+  REQUIRE(run.outcome.finish);
+  INFO(run.outcome.report["finish"]["attempts"].dump());
+  const std::vector<std::size_t>& bad = run.outcome.finish->badFacesPerAttempt;
   REQUIRE(bad.front() > 0);
   // Attempts go on while faces are left bad, up to the retries, and stop at the first clean one.
   CHECK(bad.size() >= 2);
@@ -91,6 +94,7 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   // Without retries: the first attempt only, with the first count.
   options.finishRetries = 0;
   const test::FitRun once = test::runFitJob("sphere:L2", target, options);
-  REQUIRE(once.outcome.report["finish"]["attempts"]["bad_faces"].size() == 1);
-  CHECK(once.outcome.report["finish"]["attempts"]["bad_faces"][0].get<std::size_t>() == bad.front());
+  REQUIRE(once.outcome.finish);
+  REQUIRE(once.outcome.finish->badFacesPerAttempt.size() == 1);
+  CHECK(once.outcome.finish->badFacesPerAttempt[0] == bad.front());
 }

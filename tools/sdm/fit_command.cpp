@@ -74,19 +74,23 @@ void addFitCommand(CLI::App& app) {
       ->check(within(ranges::kFinishSweeps));
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades")
       ->check(within(ranges::kFinishPullSweeps));
-  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy, and of the template's own sphere map (default 1)")
+  command->add_option("--finish-lambda", f.finishLambda, "Area weight of the finish's distortion energy, and of the template's own sphere map")
+      ->capture_default_str()
       ->check(within(ranges::kFinishLambda));
   command->add_option("--finish-sphere-eta", f.finishSphereEta, "Selections per vertex of the finish's learning on the sphere")
       ->check(within(ranges::kFinishSphereEta));
   command->add_option("--finish-coverage-rounds", f.finishCoverageRounds,
-                      "Passes of the repair that closes gaps between the fit and the target (0: none; default 10)")
+                      "Passes of the repair that closes gaps between the fit and the target (0: none)")
+      ->capture_default_str()
       ->check(within(ranges::kFinishCoverageRounds));
   command->add_option("--finish-refine-passes", f.finishRefinePasses,
-                      "Local refinements around faces still flipped or crossing after the repairs (0: none; default 6)")
+                      "Local refinements around faces still flipped or crossing after the repairs (0: none)")
+      ->capture_default_str()
       ->check(within(ranges::kFinishRefinePasses));
   command->add_option("--finish-retries", f.finishRetries,
                       "Attempts of the finish again, from a slightly tilted start, while faces are left flipped or crossing "
-                      "(the best is kept; 0: none; default 2)")
+                      "(the best is kept; 0: none)")
+      ->capture_default_str()
       ->check(within(ranges::kFinishRetries));
   command->add_option("--write-target", o->writeTarget,
                       "Also write the surface the fit ran on: a primitive target as tessellated and placed, or a file "

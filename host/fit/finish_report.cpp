@@ -1,0 +1,59 @@
+#include "fit/finish_report.h"
+
+namespace sdm {
+namespace {
+
+const char* mapMethod(bool radial) { return radial ? "radial" : "progressive embedding"; }
+
+}  // namespace
+
+nlohmann::json FinishReport::toJson() const {
+  nlohmann::json j;
+  j["target_sphere_map"] = {{"method", mapMethod(targetMap.radial)},
+                            {"lambda", targetMap.lambda},
+                            {"seconds", targetMap.seconds},
+                            {"alongside_learning", targetMapAlongsideLearning}};
+  j["template_sphere_map"] = {{"method", mapMethod(templateMap.radial)}, {"lambda", templateMap.lambda}, {"seconds", templateMap.seconds}};
+
+  const FinishAttempt& a = chosen;
+  const SphereLearningResult& learning = a.start.learning;
+  j["sphere_learning"] = {{"selections", learning.selections}, {"moves", learning.moves},
+                          {"shortened", learning.shortened},   {"refused", learning.refused},
+                          {"seconds", learning.seconds},       {"inverted_on_sphere", a.start.invertedOnSphere}};
+  if (a.relax.referenceAreaRange) j["reference_area_range"] = {a.relax.referenceAreaRange->first, a.relax.referenceAreaRange->second};
+  j["relax"] = {{"sweeps", a.relax.relaxed.sweeps},
+                {"inverted_on_sphere", a.relax.relaxed.invertedOnSphere},
+                {"seconds", a.relax.relaxed.seconds}};
+  j["feature_rounds"] = a.features.rounds;
+  const RepairStage& r = a.repairs;
+  if (r.flips)
+    j["flip_repair"] = {{"flipped_before", r.flips->flippedBefore},         {"flipped_after", r.flips->flippedAfter},
+                        {"intersecting_before", r.flips->intersectingBefore}, {"intersecting_after", r.flips->intersectingAfter},
+                        {"moves", r.flips->moves},                           {"rounds", r.flips->rounds},
+                        {"seconds", r.flips->seconds}};
+  if (r.coverage)
+    j["coverage_repair"] = {{"samples", r.coverage->samples},   {"uncovered_before", r.coverage->uncoveredBefore},
+                            {"uncovered_after", r.coverage->uncoveredAfter}, {"moves", r.coverage->moves},
+                            {"rounds", r.coverage->rounds},     {"seconds", r.coverage->seconds}};
+  // Its seconds include the flip repairs it runs (also summed in flip_repair.seconds).
+  if (r.refinement) j["refinement"] = {{"passes", r.refinement->passes}, {"kept", r.refinement->kept}, {"seconds", r.refinement->seconds}};
+  if (r.surface)
+    j["surface_repair"] = {{"flipped_before", r.surface->flippedBefore}, {"intersecting_before", r.surface->intersectingBefore},
+                           {"flipped_after", r.surface->flippedAfter},   {"intersecting_after", r.surface->intersectingAfter},
+                           {"moves", r.surface->moves},                  {"seconds", r.surface->seconds}};
+
+  j["attempts"] = {{"bad_faces", badFacesPerAttempt}, {"retries", parameters.retries}};
+  j["features_forced"] = featuresForced;
+  j["parameters"] = {{"sweeps", parameters.sweeps},
+                     {"pull_sweeps", parameters.pullSweeps},
+                     {"lambda", parameters.lambda},
+                     {"sphere_eta", parameters.sphereEta},
+                     {"flip_repair_rounds", parameters.flipRepairRounds},
+                     {"coverage_repair_rounds", parameters.coverageRepairRounds},
+                     {"refine_passes", parameters.refinePasses},
+                     {"retries", parameters.retries}};
+  j["seconds"] = seconds;
+  return j;
+}
+
+}  // namespace sdm
