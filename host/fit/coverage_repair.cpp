@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/tuning.h"
 #include "fit/star_mover.h"
 #include "geometry/surface_sampling.h"
 #include "geometry/triangle_geometry.h"
@@ -91,9 +92,6 @@ constexpr int kFacePoints = 4;
 constexpr glm::vec3 kFaceBary[kFacePoints] = {{1.0f / 3, 1.0f / 3, 1.0f / 3}, {2.0f / 3, 1.0f / 6, 1.0f / 6},
                                               {1.0f / 6, 2.0f / 3, 1.0f / 6}, {1.0f / 6, 1.0f / 6, 2.0f / 3}};
 
-// Distances to the target are counted up to this fraction of its diagonal (a face farther off is
-// as bad as one this far: the search stays local).
-constexpr double kCapFraction = 0.05;
 
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
 double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, double reach,
@@ -120,7 +118,7 @@ class StarCoverage {
   StarCoverage(const SampleAssignment& samples, const TargetSurface& target, const MeshTopology& topology,
                std::span<const glm::uvec3> triangles, const LiftedMesh& mesh, double reach, double faceReach)
       : samples_(samples), target_(target), topology_(topology), triangles_(triangles), mesh_(mesh), reach_(reach),
-        faceReach_(faceReach), cap_(kCapFraction * target.diagonal()),
+        faceReach_(faceReach), cap_(tuning::kCoverageDistanceCapShare * target.diagonal()),
         sampleArea_(double(target.area()) / double(std::max<std::size_t>(samples.points().size(), 1))) {}
 
   /// Gathers v's samples.
@@ -257,7 +255,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
       const std::uint32_t f = faces[i];
       const glm::uvec3 t = triangles[f];
-      far[f] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach, kCapFraction * target.diagonal()) > 0.0;
+      far[f] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach, tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
       for (std::uint32_t s : samples.samplesOf(f))
         far[f] = far[f] || !scene.closestPoint(samples.point(s), float(reach)).valid;
     });

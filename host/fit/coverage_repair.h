@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/tuning.h"
 #include "fit/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
@@ -17,10 +18,10 @@
 namespace sdm {
 
 struct CoverageRepairOptions {
-  int rounds = 10;               // passes over the vertices around uncovered samples (0: none)
-  double samplesPerFace = 4.0;   // target samples per template face (besides the target's vertices)
-  double reachFraction = 0.007;  // of the target's diagonal: samples farther than this are uncovered
-  double faceReachFraction = 0.002;  // of the diagonal: faces farther than this from the target count too
+  int rounds = tuning::kCoverageRepairRounds;  // passes over the vertices around uncovered samples (0: none)
+  double samplesPerFace = tuning::kCoverageSamplesPerFace;
+  double reachFraction = tuning::kCoverageReachShare;          // samples farther than this are uncovered
+  double faceReachFraction = tuning::kCoverageFaceReachShare;  // faces farther than this from the target count too
   std::uint64_t seed = 1;
 };
 

@@ -6,20 +6,15 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/tuning.h"
 #include "geometry/triangle_geometry.h"
 
 namespace sdm {
 namespace {
 
-// A vertex moves onto the data only where the data's normal is within 60 degrees of the proxy's:
-// a wrap passes near data that faces elsewhere (the far wall of a crack, a piece inside).
-constexpr float kSnapMinNormalCosine = 0.5f;
-// Rounds of moving back the vertices of turned or bad faces: each round settles the faces around
-// the last round's, and a face's vertices all back where they were cannot stay turned.
-constexpr std::size_t kSnapMaxRounds = 16;
-// Faces (count) still bad after the snap whose vertices try the data anyway: each try evaluates
-// the whole mesh once, and a fit that leaves more has a problem no vertex move mends.
-constexpr std::size_t kSnapMaxMendedFaces = 32;
+using tuning::kSnapMaxMendedFaces;
+using tuning::kSnapMaxRounds;
+using tuning::kSnapMinNormalCosine;
 
 // True when the face has turned against or collapsed from its orientation before the snap.
 bool spoiled(const glm::vec3& before, std::span<const glm::vec3> p, const glm::uvec3& t) {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/errors.h"
+#include "core/tuning.h"
 #include "fit/competitive_learning.h"
 #include "fit/curvature.h"
 #include "fit/energy_minimization.h"
@@ -290,14 +291,14 @@ void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
   // The second learning is what carries a non-uniform density onto the target; with uniform
   // density it is off (docs/fitting.md, step 3).
   finishOptions.sphereEta = options.finishSphereEta >= 0.0 ? options.finishSphereEta
-                                                           : (run.density == DensityMode::Curvature ? 4.0 : 0.0);
+                                                           : (run.density == DensityMode::Curvature ? tuning::kCurvatureSphereEta : 0.0);
   finishOptions.seed = options.seed;
   finishOptions.coverageRepairRounds = options.finishCoverageRounds;
   finishOptions.refinePasses = options.finishRefinePasses;
   finishOptions.retries = options.finishRetries;
   const TargetSphereMap map = targetMap.get();
   finishOptions.targetMap = &map;
-  finishOptions.sphereSigma = std::min(run.params.sigmaStart, 4.0);  // the start is already laid out globally
+  finishOptions.sphereSigma = std::min(run.params.sigmaStart, tuning::kSphereLearningMaxSigma);
   const std::size_t controlCount = run.target.controlPoints().size();
   const std::vector<double> controlWeights(run.weights.begin(), run.weights.begin() + std::ptrdiff_t(controlCount));
   finishOptions.selectionWeights = controlWeights;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/progress.h"
+#include "core/tuning.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/reference_shapes.h"
@@ -17,10 +18,10 @@
 namespace sdm {
 
 struct LocalRefinement {
-  int rings = 3;         // how far from the bad faces vertices move and faces shrink
-  double shrink = 0.25;  // reference area at the bad faces, as a fraction of their own
-  int sweeps = 10;
-  double areaWeight = 4.0;  // times the relaxation's own: size counts more than shape here
+  int rings = tuning::kRefineRings;      // how far from the bad faces vertices move and faces shrink
+  double shrink = tuning::kRefineShrink;  // reference area at the bad faces, as a fraction of their own
+  int sweeps = tuning::kRefineSweeps;
+  double areaWeight = tuning::kRefineAreaWeight;  // times the relaxation's own
 };
 
 /// `fixed` vertices stay wherever they are. Returns which vertices were free to move.

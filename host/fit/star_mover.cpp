@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/tuning.h"
 #include "fit/face_side.h"
 #include "geometry/triangle_intersection.h"
 #include "param/progressive_embedding.h"
@@ -17,13 +18,8 @@ namespace {
 
 using glm::dvec3;
 
-// Faces should not just pass the test but pass it with room: a face whose normal is within
-// about 84 degrees of the target's counts a little, a flipped one at least 1.
-constexpr double kMargin = 0.1;
-
-// Twice the area over the longest edge squared: slivers below kThin count as a little bad, so
-// that no move turns a flipped face into a degenerate one.
-constexpr double kThin = 1e-3;
+using tuning::kBadnessMarginCosine;
+using tuning::kSliverThinness;
 
 double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::dvec3 da(a), db(b), dc(c);
@@ -37,11 +33,11 @@ double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
 double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, bool& counted) {
   const FaceOnTarget face = faceOnTarget(a, b, c, target);
   counted = face.side != FaceSide::Outward;
-  if (face.side == FaceSide::Degenerate) return 1.0 + kMargin;
+  if (face.side == FaceSide::Degenerate) return 1.0 + kBadnessMarginCosine;
   const double q = thinness(a, b, c);
   const double cosine = glm::dot(glm::normalize(face.areaVector), glm::dvec3(face.closest.normal));
-  const double sliver = q < kThin ? 0.5 * (kThin - q) / kThin : 0.0;
-  return sliver + (cosine > 0.0 ? std::max(0.0, kMargin - cosine) : 1.0 + kMargin - cosine);
+  const double sliver = q < kSliverThinness ? 0.5 * (kSliverThinness - q) / kSliverThinness : 0.0;
+  return sliver + (cosine > 0.0 ? std::max(0.0, kBadnessMarginCosine - cosine) : 1.0 + kBadnessMarginCosine - cosine);
 }
 
 }  // namespace

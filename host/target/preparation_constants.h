@@ -36,8 +36,8 @@ inline constexpr double kPoissonSphereRadii = 5.0;
 inline constexpr double kPoissonBisectionFraction = 1e-3;
 /// Points (count) above which a cloud is subsampled before reconstruction, and the subsample's
 /// size: a proxy needs no more (its surface has a few thousand vertices), and Poisson's time grows
-/// with the count (`tools/bench-targets bunny-points bunny-1m`, docs/results.md: 5.4 s to prepare
-/// bunny00's 37,706 vertices, 7.9 s for a million points through the 20,000-point subsample).
+/// with the count (`tools/bench-targets bunny-points bunny-1m`, docs/results.md: 5.8 s to prepare
+/// bunny00's 37,706 vertices, 8.1 s for a million points through the 20,000-point subsample).
 inline constexpr std::size_t kMaxReconstructionPoints = 40000;
 inline constexpr std::size_t kReconstructionSample = 20000;
 /// Seed of the subsample (a fixed one: the same cloud gives the same proxy).
