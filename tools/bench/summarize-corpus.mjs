@@ -1,0 +1,105 @@
+// Writes docs/corpus.md from the corpus benchmark's fit reports (tools/bench-corpus): a stamp, the
+// summary against the corpus targets, and one row per case and seed.
+// Usage: node summarize-corpus.mjs STAMP MACHINE REPORT.json...
+import { readFileSync, existsSync } from "node:fs";
+
+// The targets of the fit issue and of the corpus issue, in the units the reports use.
+const target = { coverage: 0.995, p95Percent: 0.3, maxPercent: 2, caseSeconds: 60, medianL5Seconds: 4, cowL4Seconds: 5, bunnySphereSeconds: 3, share: 0.98 };
+
+const [stamp, machine, ...files] = process.argv.slice(2);
+
+function kindOf(name) {
+  if (name.startsWith("sphere4-")) return "sphere:L4 -> mesh";
+  if (name.startsWith("sphere5-")) return "sphere:L5 -> mesh";
+  if (name.endsWith("-sphere")) return "mesh -> sphere";
+  return "mesh -> mesh";
+}
+
+// Mesh -> sphere is judged on the sphere by its faces alone (0 flipped, 0 crossing, 0 degenerate):
+// a coarse template's chords cannot lie within 0.3 % of the sphere, whatever the fit does.
+function misses(kind, q) {
+  const out = [];
+  if (q.flipped_faces > 0) out.push("flipped");
+  if (q.self_intersecting_pairs > 0) out.push("crossing");
+  if (kind === "mesh -> sphere") {
+    if (q.degenerate_faces > 0) out.push("degenerate");
+    return out;
+  }
+  if (q.coverage < target.coverage) out.push("coverage");
+  if (q.output_to_target.p95_percent > target.p95Percent) out.push("p95");
+  if (q.output_to_target.max_percent > target.maxPercent) out.push("max");
+  return out;
+}
+
+const rows = files.map((file) => {
+  const m = file.match(/([^/]*)-seed(\d+)\.json$/);
+  const name = m[1];
+  const row = { name, seed: Number(m[2]), kind: kindOf(name) };
+  if (existsSync(`${file}.timeout`)) return { ...row, status: "timeout", seconds: Number(readFileSync(`${file}.timeout`, "utf8")), misses: ["timeout"] };
+  if (!existsSync(file)) return { ...row, status: "failed", seconds: NaN, misses: ["failed"] };
+  const r = JSON.parse(readFileSync(file, "utf8"));
+  return { ...row, status: "ok", seconds: r.wall_seconds, memory: r.peak_memory_mb, q: r.quality, misses: misses(row.kind, r.quality) };
+});
+
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length === 0 ? NaN : s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+const seconds = (rs) => rs.map((r) => r.seconds).filter((s) => !Number.isNaN(s));
+const fmt = (s) => (Number.isNaN(s) || s === -Infinity ? "-" : `${s.toFixed(1)} s`);
+const verdict = (ok, ran = true) => (!ran ? "not run" : ok ? "met" : "**missed**");
+const worst = (rs) => rs.reduce((w, r) => (r.seconds > (w?.seconds ?? -Infinity) ? r : w), undefined);
+const label = (r) => (r ? `${r.name} seed ${r.seed}${r.status === "timeout" ? " (stopped at the cap)" : ""}` : "-");
+
+const good = rows.filter((r) => r.misses.length === 0).length;
+const share = rows.length ? good / rows.length : 0;
+const l5 = rows.filter((r) => r.kind === "sphere:L5 -> mesh");
+const pairs = rows.filter((r) => r.kind === "mesh -> mesh");
+const cowL4 = rows.filter((r) => r.name === "sphere4-cow-off");
+const bunnySphere = rows.filter((r) => r.name === "bunny00-off-sphere");
+const worstAll = worst(rows);
+const worstPair = worst(pairs);
+const seedList = [...new Set(rows.map((r) => r.seed))].join(", ");
+
+const lines = [];
+lines.push("# The corpus benchmark");
+lines.push("");
+lines.push(`Written by \`${stamp}\` on ${machine}. Rerun it to refresh this page; do not edit it by hand.`);
+lines.push("");
+lines.push("Cases: every mesh of CGAL's data set that `sdm info --role template` accepts, as the target of sphere:L4 and sphere:L5 and projected onto the sphere, and ten mesh -> mesh pairs among the quadrupeds and figures; each with " + `seeds ${seedList}. ` + "A fit onto a mesh meets its targets with 0 flipped faces, 0 crossing pairs, coverage >= 99.5 %, p95 <= 0.3 % and max <= 2 % of the target's diagonal (output to target); a fit onto the sphere with 0 flipped, 0 crossing and 0 degenerate faces. A fit stopped at the time cap counts as a miss.");
+lines.push("");
+lines.push("## Summary");
+lines.push("");
+lines.push("| target | goal | measured | |");
+lines.push("| --- | --- | --- | --- |");
+lines.push(`| cases and seeds meeting every quality target | >= ${100 * target.share} % | ${good} of ${rows.length} (${(100 * share).toFixed(1)} %) | ${verdict(share >= target.share)} |`);
+lines.push(`| median sphere:L5 fit | <= ${target.medianL5Seconds} s | ${fmt(median(seconds(l5)))} | ${verdict(median(seconds(l5)) <= target.medianL5Seconds, l5.length > 0)} |`);
+lines.push(`| worst case | <= ${target.caseSeconds} s | ${fmt(worstAll?.seconds ?? NaN)}: ${label(worstAll)} | ${verdict(rows.every((r) => r.status !== "timeout" && r.seconds <= target.caseSeconds))} |`);
+lines.push(`| worst mesh -> mesh pair | <= ${target.caseSeconds} s | ${fmt(worstPair?.seconds ?? NaN)}: ${label(worstPair)} | ${verdict(pairs.every((r) => r.status === "ok" && r.seconds <= target.caseSeconds), pairs.length > 0)} |`);
+lines.push(`| sphere:L4 -> cow, every seed | <= ${target.cowL4Seconds} s | ${cowL4.map((r) => fmt(r.seconds)).join(", ") || "-"} | ${verdict(cowL4.every((r) => r.seconds <= target.cowL4Seconds), cowL4.length > 0)} |`);
+lines.push(`| bunny00 -> sphere | <= ${target.bunnySphereSeconds} s | ${bunnySphere.map((r) => fmt(r.seconds)).join(", ") || "-"} | ${verdict(bunnySphere.every((r) => r.seconds <= target.bunnySphereSeconds), bunnySphere.length > 0)} |`);
+lines.push(`| median of all cases | | ${fmt(median(seconds(rows)))} | |`);
+lines.push("");
+for (const kind of ["sphere:L4 -> mesh", "sphere:L5 -> mesh", "mesh -> sphere", "mesh -> mesh"]) {
+  const rs = rows.filter((r) => r.kind === kind);
+  if (rs.length === 0) continue;
+  const ok = rs.filter((r) => r.misses.length === 0).length;
+  lines.push(`- ${kind}: ${ok} of ${rs.length} meet every target; median ${fmt(median(seconds(rs)))}, worst ${fmt(worst(rs).seconds)} (${label(worst(rs))}).`);
+}
+lines.push("");
+lines.push("## Cases");
+lines.push("");
+lines.push("| case | kind | seed | flipped | crossing pairs | degenerate | coverage | p95 out->target | max out->target | time | peak memory | misses |");
+lines.push("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |");
+for (const r of rows) {
+  if (r.status !== "ok") {
+    lines.push(`| ${r.name} | ${r.kind} | ${r.seed} | | | | | | | ${r.status === "timeout" ? `> ${r.seconds} s` : "-"} | | ${r.status} |`);
+    continue;
+  }
+  const q = r.q;
+  lines.push(
+    `| ${r.name} | ${r.kind} | ${r.seed} | ${q.flipped_faces} | ${q.self_intersecting_pairs} | ${q.degenerate_faces} | ${(100 * q.coverage).toFixed(2)} % | ` +
+      `${q.output_to_target.p95_percent.toFixed(3)} % | ${q.output_to_target.max_percent.toFixed(2)} % | ${fmt(r.seconds)} | ${r.memory.toFixed(0)} MB | ${r.misses.join(", ") || "-"} |`,
+  );
+}
+console.log(lines.join("\n"));
