@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "eval/face_orientation.h"
+#include "surface/face_orientation.h"
 
 namespace sdm {
 namespace {

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "eval/data_support.h"
-#include "eval/face_orientation.h"
+#include "surface/data_support.h"
+#include "surface/face_orientation.h"
 #include "eval/paper_error.h"
 #include "geometry/self_intersection.h"
 #include "geometry/surface_sampling.h"

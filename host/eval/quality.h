@@ -12,10 +12,10 @@
 
 #include <glm/vec3.hpp>
 
-#include "eval/data_support.h"
+#include "surface/data_support.h"
 #include "eval/distance_stats.h"
 #include "eval/distortion.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -11,7 +11,7 @@
 #include "core/random.h"
 #include "fit/fit_backend.h"
 #include "fit/fit_options.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/point_grid.h"
 
 namespace sdm {

@@ -10,7 +10,7 @@
 #include <span>
 
 #include "core/tuning.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"

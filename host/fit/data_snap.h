@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fit/fit_backend.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {

@@ -7,7 +7,7 @@
 // default of `--method sdm`) puts more vertices there.
 #include <vector>
 
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

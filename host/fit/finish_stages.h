@@ -14,7 +14,7 @@
 #include "core/progress.h"
 #include "fit/coverage_repair.h"
 #include "fit/flip_repair.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/reference_shapes.h"

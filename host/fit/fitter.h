@@ -11,7 +11,7 @@
 #include "fit/fit_backend.h"
 #include "fit/finish_report.h"
 #include "fit/fit_options.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"

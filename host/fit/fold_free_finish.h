@@ -29,7 +29,7 @@
 #include "fit/finish_report.h"
 #include "fit/finish_stages.h"
 #include "fit/sphere_maps.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {

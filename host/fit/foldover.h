@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {

@@ -9,7 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/progress.h"
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

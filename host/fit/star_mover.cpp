@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "core/tuning.h"
-#include "fit/face_side.h"
+#include "surface/face_on_target.h"
 #include "geometry/triangle_intersection.h"
 #include "param/progressive_embedding.h"
 

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/triangle_scene.h"
 #include "param/lifted_relaxation.h"

@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "core/errors.h"
-#include "eval/data_support.h"
-#include "eval/face_orientation.h"
+#include "surface/data_support.h"
+#include "surface/face_orientation.h"
 #include "fit/data_snap.h"
 #include "fit/feature_file.h"
 #include "geometry/self_intersection.h"

@@ -1,4 +1,4 @@
-#include "fit/face_side.h"
+#include "surface/face_on_target.h"
 
 #include <glm/geometric.hpp>
 

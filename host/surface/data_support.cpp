@@ -1,4 +1,4 @@
-#include "eval/data_support.h"
+#include "surface/data_support.h"
 
 #include <glm/geometric.hpp>
 

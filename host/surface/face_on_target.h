@@ -3,7 +3,7 @@
 // `sdm eval` counts them, so that what the finish leaves fold-free is what the report calls so.
 #include <glm/vec3.hpp>
 
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

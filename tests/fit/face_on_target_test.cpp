@@ -7,8 +7,8 @@
 
 #include <random>
 
-#include "eval/face_orientation.h"
-#include "fit/face_side.h"
+#include "surface/face_orientation.h"
+#include "surface/face_on_target.h"
 #include "fit/star_mover.h"
 
 using namespace sdm;

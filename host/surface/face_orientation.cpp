@@ -1,11 +1,11 @@
-#include "eval/face_orientation.h"
+#include "surface/face_orientation.h"
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 
-#include "fit/face_side.h"
+#include "surface/face_on_target.h"
 
 namespace sdm {
 namespace {

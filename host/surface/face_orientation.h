@@ -7,8 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "eval/data_support.h"
-#include "fit/target_surface.h"
+#include "surface/data_support.h"
+#include "surface/target_surface.h"
 #include "geometry/triangle_geometry.h"
 
 namespace sdm {
@@ -18,7 +18,7 @@ struct FaceOrientation {
   std::size_t degenerate = 0;          // faces without a usable normal, never counted as flipped
 };
 
-/// Each face judged by faceOnTarget (fit/face_side.h), the rule the finish repairs by; a face that
+/// Each face judged by faceOnTarget (surface/face_on_target.h), the rule the finish repairs by; a face that
 /// repeats a vertex is degenerate. Parallel over faces.
 FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                                         const TargetSurface& target);

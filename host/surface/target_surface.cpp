@@ -1,4 +1,4 @@
-#include "fit/target_surface.h"
+#include "surface/target_surface.h"
 
 #include <glm/geometric.hpp>
 
