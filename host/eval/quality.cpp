@@ -6,12 +6,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "surface/data_support.h"
-#include "surface/face_orientation.h"
 #include "eval/paper_error.h"
 #include "geometry/self_intersection.h"
 #include "geometry/surface_sampling.h"
 #include "geometry/triangle_scene.h"
+#include "surface/data_support.h"
+#include "surface/face_orientation.h"
 
 namespace sdm {
 namespace {

@@ -12,9 +12,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "surface/data_support.h"
 #include "eval/distance_stats.h"
 #include "eval/distortion.h"
+#include "surface/data_support.h"
 #include "surface/target_surface.h"
 
 namespace sdm {

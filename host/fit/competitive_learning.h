@@ -11,8 +11,8 @@
 #include "core/random.h"
 #include "fit/fit_backend.h"
 #include "fit/fit_options.h"
-#include "surface/target_surface.h"
 #include "geometry/point_grid.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "fit/fit_backend.h"
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -7,6 +7,7 @@
 // default of `--method sdm`) puts more vertices there.
 #include <vector>
 
+#include "core/tuning.h"
 #include "surface/target_surface.h"
 
 namespace sdm {
@@ -18,13 +19,8 @@ namespace sdm {
 std::vector<float> localFeatureSize(const TargetSurface& target);
 
 struct FeatureDensityOptions {
-  // Wanted edge length as a multiple of the local feature size: 1.5 gives a tube of radius r
-  // about 4 edges around (2 pi r / 1.5 r). Measured on sphere:L4 -> cow (docs/results.md): 1.25
-  // and 2 left 19-57 crossing pairs at the tail on seeds 1-3, 1.5 none on two of them.
-  double edgeRatio = 1.5;
-  // The most a region may be denser than uniform: 64 = edges 8 times shorter. 16 was too little
-  // for the cow's tail (25-40 pairs), 128 no better than 64.
-  double maxDensity = 64.0;
+  double edgeRatio = tuning::kFeatureEdgeRatio;  // wanted edge length, in local feature sizes
+  double maxDensity = tuning::kFeatureMaxDensity;  // the most a region may be denser than uniform
 };
 
 /// Vertex density per target vertex for a template of `templateFaces` faces: (h / (edgeRatio

@@ -14,12 +14,12 @@
 #include "core/progress.h"
 #include "fit/coverage_repair.h"
 #include "fit/flip_repair.h"
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/reference_shapes.h"
 #include "param/sphere_learning.h"
 #include "param/spherical_atlas.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Everything a user can set for a fit, with the paper's defaults (eq. 21) and the readings that
-// work (the method notes part B). Unset values are resolved from the mesh sizes by
+// work (the method notes part B), all from core/tuning.h. Unset values are resolved from the mesh sizes by
 // resolveParameters() and recorded in the report as "the parameters actually used".
 #include <glm/vec3.hpp>
 
@@ -43,24 +43,24 @@ struct FitOptions {
   std::size_t batch = 0;    // selections per batch; 0 = automatic; 1 = the paper's sequential order
   int threads = 0;          // 0 = all cores
   DensityMode density = DensityMode::Auto;
-  double beta = 0.2;        // eq. 19's floor on the selection probability (relative to the mean)
+  double beta = tuning::kCurvatureBeta;        // eq. 19's floor on the selection probability (relative to the mean)
   std::size_t targetPoints = 0;  // control points; 0 = the target's vertices (or a primitive's default)
   std::vector<FeaturePair> features;
 
   // Learning (eqs. 9-12, 14, 21). Unset ones are resolved per mesh size.
-  double epsStart = 0.5, epsEnd = 0.05;
-  std::optional<double> sigmaStart;  // rings; default 3 * sqrt(Nv / 2562) (part B.3)
-  double sigmaEnd = 0.1;
-  double alpha = 0.3;
+  double epsStart = tuning::kEpsStart, epsEnd = tuning::kEpsEnd;
+  std::optional<double> sigmaStart;  // rings; default tuning::kSigmaStartRings * sqrt(Nv / 2562) (part B.3)
+  double sigmaEnd = tuning::kSigmaEnd;
+  double alpha = tuning::kAlpha;
   std::optional<double> eta0;        // selections per pass = eta0 * (number of control points)
   std::optional<int> eta1;           // restarts after foldovers (paper: 5-7)
-  double restartFactor = 0.1;        // eq. 14's h1..h4
-  double zetaEdges = 1.0;            // SD >= -zeta, zeta in mean target edges (part B.2)
-  double tauSpacings = 2.0;          // anchor when a control point is within tau (in mean spacings)
+  double restartFactor = tuning::kRestartFactor;      // eq. 14's h1..h4
+  double zetaEdges = tuning::kZetaEdges;      // SD >= -zeta, zeta in mean target edges (part B.2)
+  double tauSpacings = tuning::kTauSpacings;      // anchor when a control point is within tau (in mean spacings)
 
   // Energy minimization (eqs. 15, 18).
-  double w = 0.01;
-  double thetaE = 0.2;               // stop when D / (mean target edge)^2 < thetaE
+  double w = tuning::kEnergyW;
+  double thetaE = tuning::kEnergyThetaE;      // stop when D / (mean target edge)^2 < thetaE
   int energySweeps = 0;              // 0 = automatic
 
   // sdm's fold-free finish (fold_free_finish.h).
@@ -74,12 +74,6 @@ struct FitOptions {
 
   bool verbose = false;
 };
-
-/// Selections one learning pass may make (eta0 x max(control points, vertices), and the finish's
-/// sphereEta x vertices): a pass makes about 120,000 a second on this project's 2-core Debian 12
-/// machine (`sdm fit sphere:L4 assets/cow.off --method som --eta0 20`), so the cap is hours.
-/// resolveParameters() refuses more, naming the option, before anything is allocated.
-inline constexpr double kMaxSelectionsPerPass = 1e9;
 
 /// The resolved numbers a fit runs with.
 struct FitParameters {

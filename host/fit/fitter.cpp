@@ -92,13 +92,13 @@ nlohmann::json passJson(const PassStatistics& s) {
 }
 
 // ceil(perUnit * units) selections, refused (naming `option`) when not a finite count within
-// kMaxSelectionsPerPass: a negative or NaN eta0 would otherwise wrap to about 2^64.
+// tuning::kMaxSelectionsPerPass: a negative or NaN eta0 would otherwise wrap to about 2^64.
 std::size_t boundedSelections(double perUnit, std::size_t units, const char* unitName, const char* option) {
   const double selections = std::ceil(perUnit * double(units));
-  if (!(selections >= 0.0 && selections <= kMaxSelectionsPerPass)) {
+  if (!(selections >= 0.0 && selections <= tuning::kMaxSelectionsPerPass)) {
     char text[320];
     std::snprintf(text, sizeof text, "%s %g: %.0f selections a pass (%g x %zu %s), more than the %.0f a pass may make", option,
-                  perUnit, selections, perUnit, units, unitName, kMaxSelectionsPerPass);
+                  perUnit, selections, perUnit, units, unitName, tuning::kMaxSelectionsPerPass);
     throw InputError(text);
   }
   return std::size_t(selections);
@@ -135,9 +135,10 @@ struct MethodTraits {
 
 MethodTraits traitsOf(FitMethod method) {
   switch (method) {
-    case FitMethod::Sdm: return {WinnerRule::SignedDistance, true, true, 1.0, 0, 0};
-    case FitMethod::Paper: return {WinnerRule::SignedDistance, true, true, 10.0, 5, 20};
-    case FitMethod::Som: return {WinnerRule::Euclidean, false, false, 10.0, 0, 0};
+    case FitMethod::Sdm: return {WinnerRule::SignedDistance, true, true, tuning::kSdmEta0, 0, 0};
+    case FitMethod::Paper:
+      return {WinnerRule::SignedDistance, true, true, tuning::kPaperEta0, tuning::kPaperEta1, tuning::kPaperEnergySweeps};
+    case FitMethod::Som: return {WinnerRule::Euclidean, false, false, tuning::kPaperEta0, 0, 0};
   }
   return traitsOf(FitMethod::Sdm);
 }
@@ -150,7 +151,7 @@ FitParameters resolveParameters(const FitOptions& o, std::size_t templateVertice
   p.epsStart = o.epsStart;
   p.epsEnd = o.epsEnd;
   // Part B.3: sigma counts rings, so it must grow with the mesh's resolution.
-  p.sigmaStart = o.sigmaStart.value_or(3.0 * std::sqrt(double(templateVertices) / 2562.0));
+  p.sigmaStart = o.sigmaStart.value_or(tuning::kSigmaStartRings * std::sqrt(double(templateVertices) / tuning::kSigmaReferenceVertices));
   p.sigmaEnd = o.sigmaEnd;
   p.alpha = traits.usesAlpha ? o.alpha : 0.0;
   p.eta0 = o.eta0.value_or(traits.eta0);

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/progress.h"
-#include "fit/fit_backend.h"
 #include "fit/finish_report.h"
+#include "fit/fit_backend.h"
 #include "fit/fit_options.h"
 #include "surface/target_surface.h"
 
@@ -38,7 +38,7 @@ struct FitOutcome {
 };
 
 /// The parameters actually used for this mesh size. Throws InputError, naming --eta0 or
-/// --finish-sphere-eta, when the selections a pass would exceed kMaxSelectionsPerPass.
+/// --finish-sphere-eta, when the selections a pass would exceed tuning::kMaxSelectionsPerPass.
 FitParameters resolveParameters(const FitOptions& options, std::size_t templateVertices, std::size_t controlPoints);
 
 FitOutcome runFit(const FitProblem& problem, const FitOptions& options, FitBackend& backend, ProgressSink& progress);

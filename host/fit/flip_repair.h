@@ -9,10 +9,10 @@
 #include <span>
 #include <vector>
 
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

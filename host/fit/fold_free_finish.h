@@ -29,8 +29,8 @@
 #include "fit/finish_report.h"
 #include "fit/finish_stages.h"
 #include "fit/sphere_maps.h"
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

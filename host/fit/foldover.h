@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -9,9 +9,9 @@
 #include <utility>
 
 #include "core/tuning.h"
-#include "surface/face_on_target.h"
 #include "geometry/triangle_intersection.h"
 #include "param/progressive_embedding.h"
+#include "surface/face_on_target.h"
 
 namespace sdm {
 namespace {

@@ -10,11 +10,11 @@
 #include <span>
 #include <vector>
 
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/triangle_scene.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -18,10 +18,10 @@
 #include <glm/mat2x2.hpp>
 
 #include "core/progress.h"
-#include "surface/target_surface.h"
 #include "geometry/mesh_topology.h"
 #include "param/reference_shapes.h"
 #include "param/vertex_colouring.h"
+#include "surface/target_surface.h"
 
 namespace sdm {
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/tuning.h"
 #include "param/progressive_mesh.h"
 
 namespace sdm {
@@ -170,11 +171,10 @@ class Embedder {
     const double start = glm::length(opening) > 0.0 ? std::atan2(glm::dot(opening, t2), glm::dot(opening, t1)) : 0.0;
     double bestStep = 0.0;
     dvec3 best = base;
-    constexpr int kDirections = 48;
-    for (int i = 0; i < kDirections && bestStep < 0.3 * nearest; ++i) {
+    for (int i = 0; i < tuning::kEmbeddingDirections && bestStep < 0.3 * nearest; ++i) {
       // Alternate around the opening direction: 0, +1, -1, +2, -2, ... steps of the circle.
       const int k = (i + 1) / 2 * (i % 2 ? 1 : -1);
-      const double angle = start + 2.0 * M_PI * double(k) / kDirections;
+      const double angle = start + 2.0 * M_PI * double(k) / tuning::kEmbeddingDirections;
       const dvec3 d = std::cos(angle) * t1 + std::sin(angle) * t2;
       for (double step = 0.3 * nearest; step > bestStep && step > 1e-300; step *= 0.5) {
         sphere_[u] = glm::normalize(base + step * d);

@@ -8,8 +8,6 @@
 #include <optional>
 
 #include "core/errors.h"
-#include "surface/data_support.h"
-#include "surface/face_orientation.h"
 #include "fit/data_snap.h"
 #include "fit/feature_file.h"
 #include "geometry/self_intersection.h"
@@ -19,6 +17,8 @@
 #include "io/obj_document.h"
 #include "mesh/mesh_report.h"
 #include "primitives/primitives.h"
+#include "surface/data_support.h"
+#include "surface/face_orientation.h"
 
 namespace sdm {
 namespace {

@@ -11,10 +11,10 @@
 #include "fit/fit_options.h"
 #include "fit/fitter.h"
 #include "fit/placement.h"
-#include "surface/data_support.h"
-#include "surface/target_surface.h"
 #include "mesh/mesh.h"
 #include "mesh/weld.h"
+#include "surface/data_support.h"
+#include "surface/target_surface.h"
 #include "target/target_preparation.h"
 
 namespace sdm {
@@ -26,7 +26,7 @@ struct FitRequest {
   std::string targetInput;    // a mesh file, a point cloud with normals (.ply), or a primitive spec
   FitOptions options;
   PlacementMode placement = PlacementMode::Auto;
-  float primitiveFraction = 0.6f;  // size of a primitive target relative to a mesh template
+  float primitiveFraction = tuning::kPrimitiveScale;  // size of a primitive target relative to a mesh template
   std::string featuresFile;        // optional JSON (feature_file.h)
 };
 

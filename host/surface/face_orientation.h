@@ -7,9 +7,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "geometry/triangle_geometry.h"
 #include "surface/data_support.h"
 #include "surface/target_surface.h"
-#include "geometry/triangle_geometry.h"
 
 namespace sdm {
 

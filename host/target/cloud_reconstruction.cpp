@@ -22,9 +22,9 @@
 #include <tuple>
 #include <type_traits>
 
+#include "core/tuning.h"
 #include "target/cgal_surface.h"
 #include "target/cgal_time_stamps.h"
-#include "target/preparation_constants.h"
 
 // Poisson_reconstruction_function builds its triangulation from fixed CGAL bases, without time
 // stamps; its vertices and cells get stamps from a table instead, so that its refinement (which
@@ -74,7 +74,7 @@ using PoissonFunction = CGAL::Poisson_reconstruction_function<cgal::Kernel>;
 
 // CGAL's poisson_surface_reconstruction_delaunay(), step for step, on the time-stamped
 // triangulation: the implicit function, then its zero set meshed inside a sphere of
-// kPoissonSphereRadii data radii, with the criteria scaled by the spacing.
+// tuning::kPoissonSphereRadii data radii, with the criteria scaled by the spacing.
 bool meshPoissonSurface(const std::vector<Entry>& cloud, double spacing, cgal::SurfaceMesh& surface) {
   static_assert(std::is_same_v<PoissonFunction::Triangulation::Triangulation_data_structure, poisson_types::Tds>,
                 "Poisson_reconstruction_function's triangulation is not the one given time stamps");
@@ -84,12 +84,12 @@ bool meshPoissonSurface(const std::vector<Entry>& cloud, double spacing, cgal::S
   cgal::TableTimeStamper<poisson_types::Cell>::reset();
   PoissonFunction function(cloud.begin(), cloud.end(), PointMap(), NormalMap());
   if (!function.compute_implicit_function()) return false;
-  const double radius = kPoissonSphereRadii * std::sqrt(function.bounding_sphere().squared_radius());
-  const double dichotomyError = kPoissonBisectionFraction * kPoissonDistanceSpacings * spacing;
+  const double radius = tuning::kPoissonSphereRadii * std::sqrt(function.bounding_sphere().squared_radius());
+  const double dichotomyError = tuning::kPoissonBisectionFraction * tuning::kPoissonDistanceSpacings * spacing;
   const CGAL::Implicit_surface_3<cgal::Kernel, PoissonFunction> implicit(
       function, cgal::Kernel::Sphere_3(function.get_inner_point(), radius * radius), dichotomyError / radius);
   const CGAL::Surface_mesh_default_criteria_3<MesherTriangulation> criteria(
-      kPoissonAngleDegrees, kPoissonRadiusSpacings * spacing, kPoissonDistanceSpacings * spacing);
+      tuning::kPoissonAngleDegrees, tuning::kPoissonRadiusSpacings * spacing, tuning::kPoissonDistanceSpacings * spacing);
   MesherTriangulation triangulation;
   CGAL::Surface_mesh_complex_2_in_triangulation_3<MesherTriangulation> complex(triangulation);
   try {
@@ -110,14 +110,14 @@ double averageSpacing(std::span<const glm::vec3> points) {
   const std::vector<Entry> cloud = entries(points);
   // Sequential: the mean of a parallel sum would depend on how the points are split among threads.
   return CGAL::compute_average_spacing<CGAL::Sequential_tag>(
-      cloud, kSpacingNeighbours, CGAL::parameters::point_map(PointMap()));
+      cloud, tuning::kSpacingNeighbours, CGAL::parameters::point_map(PointMap()));
 }
 
 std::vector<std::uint32_t> inlierIndices(std::span<const glm::vec3> points, double maxSpacings) {
   std::vector<Entry> cloud = entries(points);
   const double spacing = averageSpacing(points);
   const auto firstOutlier = CGAL::remove_outliers<CGAL::Parallel_if_available_tag>(
-      cloud, kOutlierNeighbours,
+      cloud, tuning::kOutlierNeighbours,
       CGAL::parameters::point_map(PointMap()).threshold_percent(100.0).threshold_distance(maxSpacings * spacing));
   std::vector<std::uint32_t> kept;
   for (auto it = cloud.begin(); it != firstOutlier; ++it) kept.push_back(std::get<2>(*it));
@@ -127,7 +127,7 @@ std::vector<std::uint32_t> inlierIndices(std::span<const glm::vec3> points, doub
 
 std::vector<glm::vec3> smoothPoints(std::span<const glm::vec3> points) {
   std::vector<Entry> cloud = entries(points);
-  CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(cloud, kNormalNeighbours,
+  CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(cloud, tuning::kNormalNeighbours,
                                                               CGAL::parameters::point_map(PointMap()));
   std::vector<glm::vec3> smoothed(points.size());
   for (const Entry& e : cloud) smoothed[std::get<2>(e)] = cgal::toVec(std::get<0>(e));
@@ -137,15 +137,15 @@ std::vector<glm::vec3> smoothPoints(std::span<const glm::vec3> points) {
 EstimatedNormals estimateNormals(std::span<const glm::vec3> points) {
   std::vector<Entry> cloud = entries(points);
   const auto parameters = CGAL::parameters::point_map(PointMap()).normal_map(NormalMap());
-  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(cloud, kNormalNeighbours, parameters);
+  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(cloud, tuning::kNormalNeighbours, parameters);
   // The spanning tree orients the neighbour graph's piece that holds the highest point, from
   // there; it runs again on what it left, until every piece is oriented from its own highest
-  // point, up to kMaxOrientedPieces pieces. The pieces are reported, largest first.
+  // point, up to tuning::kMaxOrientedPieces pieces. The pieces are reported, largest first.
   EstimatedNormals result;
   auto first = cloud.begin();
-  while (first != cloud.end() && result.pieces.size() < kMaxOrientedPieces) {
+  while (first != cloud.end() && result.pieces.size() < tuning::kMaxOrientedPieces) {
     std::vector<Entry> rest(first, cloud.end());
-    const auto firstUnoriented = CGAL::mst_orient_normals(rest, kNormalNeighbours, parameters);
+    const auto firstUnoriented = CGAL::mst_orient_normals(rest, tuning::kNormalNeighbours, parameters);
     const std::size_t oriented = std::size_t(std::distance(rest.begin(), firstUnoriented));
     if (oriented == 0) break;
     std::copy(rest.begin(), rest.end(), first);

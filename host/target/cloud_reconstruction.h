@@ -26,7 +26,7 @@ std::vector<glm::vec3> smoothPoints(std::span<const glm::vec3> points);
 struct EstimatedNormals {
   std::vector<glm::vec3> normals;   // one per point, unit
   std::vector<std::size_t> pieces;  // points in each oriented piece of the neighbour graph, largest first
-  std::size_t unoriented = 0;       // points in pieces past kMaxOrientedPieces (their jet normals' sign is arbitrary)
+  std::size_t unoriented = 0;       // points in pieces past tuning::kMaxOrientedPieces (their jet normals' sign is arbitrary)
   /// Points outside the largest piece: their orientation does not follow from its.
   std::size_t outsideLargestPiece() const {
     std::size_t all = unoriented;

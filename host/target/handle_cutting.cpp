@@ -11,8 +11,8 @@
 
 #include <map>
 
+#include "core/tuning.h"
 #include "target/cgal_surface.h"
-#include "target/preparation_constants.h"
 
 namespace sdm {
 namespace {
@@ -120,7 +120,7 @@ HandleCuts cutHandles(const TriangleSoup& closed, long long genus, std::span<con
     // search through every vertex is exact but takes minutes on a few thousand vertices.
     std::vector<Halfedge> edges;
     double cycleLength = std::numeric_limits<double>::infinity();
-    const std::size_t stride = std::max<std::size_t>(1, mesh.number_of_vertices() / kHandleCutBasePoints);
+    const std::size_t stride = std::max<std::size_t>(1, mesh.number_of_vertices() / tuning::kHandleCutBasePoints);
     std::size_t i = 0;
     for (Vertex v : mesh.vertices()) {
       if (i++ % stride != 0) continue;

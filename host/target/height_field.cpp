@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/tuning.h"
 #include "target/cgal_surface.h"
-#include "target/preparation_constants.h"
 
 namespace sdm {
 namespace {
@@ -56,7 +56,7 @@ HeightField heightFieldOf(std::span<const glm::vec3> points, std::span<const glm
   const glm::dvec3 fileUp = std::abs(field.up.z) >= std::abs(field.up.y) ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
   if (glm::dot(field.up, fileUp) < 0.0) field.up = -field.up, field.across[0] = -field.across[0];  // still right-handed
   std::size_t along = 0;
-  for (const glm::vec3& n : normals) along += std::abs(glm::dot(glm::dvec3(n), field.up)) >= kHeightFieldNormalCosine;
+  for (const glm::vec3& n : normals) along += std::abs(glm::dot(glm::dvec3(n), field.up)) >= tuning::kHeightFieldNormalCosine;
   field.alongUpShare = normals.empty() ? 0.0 : double(along) / double(normals.size());
   return field;
 }

@@ -23,7 +23,7 @@ struct HeightField {
 
 /// The height-field reading of the points: `up` is the axis of least spread, turned to the side of
 /// the file's +z (or +y, when it is nearer y), and alongUpShare the share of the (unoriented)
-/// normals within kHeightFieldNormalCosine of it.
+/// normals within tuning::kHeightFieldNormalCosine of it.
 HeightField heightFieldOf(std::span<const glm::vec3> points, std::span<const glm::vec3> normals);
 
 /// The closed slab over the points (height_field.h's header says how), outward; every point

@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/random.h"
+#include "core/tuning.h"
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
 #include "mesh/mesh_report.h"
@@ -21,7 +22,6 @@
 #include "target/handle_cutting.h"
 #include "target/height_field.h"
 #include "target/piece_bridging.h"
-#include "target/preparation_constants.h"
 #include "target/soup_repair.h"
 #include "target/surface_closing.h"
 
@@ -148,7 +148,7 @@ std::optional<long long> genusOfClosedSurface(const TriangleSoup& surface) {
 std::optional<HandleCuts> withHandlesCut(const TriangleSoup& closed, std::span<const std::uint8_t> onData,
                                          std::vector<PreparationStep>& steps) {
   const std::optional<long long> genus = genusOfClosedSurface(closed);
-  if (!genus || *genus == 0 || closed.positions.size() > kMaxHandleCutVertices) return std::nullopt;
+  if (!genus || *genus == 0 || closed.positions.size() > tuning::kMaxHandleCutVertices) return std::nullopt;
   StepTimer step(steps, "cut_handles");
   HandleCuts cuts = cutHandles(closed, *genus, onData);
   step.counts()["genus_before"] = cuts.genusBefore;
@@ -189,9 +189,9 @@ double outsideShare(std::span<const glm::vec3> points, const TriangleSoup& surfa
 TriangleSoup wrapped(const TriangleSoup& data, double diagonal, std::vector<PreparationStep>& steps, ProxySource& source,
                      double& reach) {
   source = ProxySource::Wrapped;
-  for (const double divisor : kWrapAlphaDivisors) {
+  for (const double divisor : tuning::kWrapAlphaDivisors) {
     StepTimer step(steps, "wrap");
-    const double alpha = diagonal / divisor, offset = alpha * kWrapOffsetShare;
+    const double alpha = diagonal / divisor, offset = alpha * tuning::kWrapOffsetShare;
     TriangleSoup wrap = alphaWrap(data, alpha, offset);
     step.counts()["alpha"] = alpha;
     step.counts()["offset"] = offset;
@@ -201,12 +201,12 @@ TriangleSoup wrapped(const TriangleSoup& data, double diagonal, std::vector<Prep
     const double uncovered = piece.triangles.empty() ? 1.0 : outsideShare(data.positions, piece, float(alpha));
     step.counts()["largest_piece_area_share"] = areaShare;
     step.counts()["data_outside_it"] = uncovered;
-    bool accepted = !piece.triangles.empty() && uncovered <= kMaxUncoveredShare && acceptable(piece, step.counts());
+    bool accepted = !piece.triangles.empty() && uncovered <= tuning::kMaxUncoveredShare && acceptable(piece, step.counts());
     step.counts()["accepted"] = accepted;
     step.close();
     reach = alpha + offset;
     if (accepted) return piece;
-    if (!piece.triangles.empty() && uncovered <= kMaxUncoveredShare)
+    if (!piece.triangles.empty() && uncovered <= tuning::kMaxUncoveredShare)
       if (std::optional<HandleCuts> cut = withHandlesCut(piece, {}, steps)) return std::move(cut->surface);
   }
   reach = diagonal;
@@ -228,14 +228,14 @@ std::optional<TriangleSoup> heightFieldProxy(std::span<const glm::vec3> points, 
   step.counts()["along_up_share"] = field.alongUpShare;
   step.counts()["up"] = {field.up.x, field.up.y, field.up.z};
   std::optional<TriangleSoup> result;
-  if (field.alongUpShare >= kMinHeightFieldShare) {
-    TriangleSoup slab = heightFieldSlab(points, field, kSlabDepthShare * diagonal);
+  if (field.alongUpShare >= tuning::kMinHeightFieldShare) {
+    TriangleSoup slab = heightFieldSlab(points, field, tuning::kSlabDepthShare * diagonal);
     orientOutward(slab);
     if (!slab.triangles.empty() && acceptable(slab, step.counts())) {
-      out.proxyOnData = heightFieldDataLabels(slab, field, kSlabDepthShare * diagonal, kHeightFieldGapSpacings * spacing);
+      out.proxyOnData = heightFieldDataLabels(slab, field, tuning::kSlabDepthShare * diagonal, tuning::kHeightFieldGapSpacings * spacing);
       const std::size_t onData = std::size_t(std::count(out.proxyOnData.begin(), out.proxyOnData.end(), std::uint8_t(1)));
       step.counts()["triangles_on_data"] = onData;
-      step.counts()["longest_data_edge"] = kHeightFieldGapSpacings * spacing;
+      step.counts()["longest_data_edge"] = tuning::kHeightFieldGapSpacings * spacing;
       result = std::move(slab);
     }
   }
@@ -257,7 +257,7 @@ TriangleSoup meshProxy(const TriangleSoup& finite, double diagonal, PreparedTarg
   out.dataTriangles = repair.soup.triangles;
 
   StepTimer closeStep(out.steps, "close_holes");
-  ClosedPieces closed = closePieces(repair.soup, kMaxDroppedAreaShare);
+  ClosedPieces closed = closePieces(repair.soup, tuning::kMaxDroppedAreaShare);
   const double area = soupArea(repair.soup);
   nlohmann::json& counts = closeStep.counts();
   counts["borders_stitched"] = closed.bordersStitched;
@@ -276,7 +276,7 @@ TriangleSoup meshProxy(const TriangleSoup& finite, double diagonal, PreparedTarg
     surface = std::move(closed.pieces.front().surface);
     onData = std::move(closed.pieces.front().onData);
   } else if (closed.closed()) {
-    std::optional<BridgedPieces> bridged = bridgePieces(closed.pieces, kMinBridgeGapShare * diagonal);
+    std::optional<BridgedPieces> bridged = bridgePieces(closed.pieces, tuning::kMinBridgeGapShare * diagonal);
     counts["bridges"] = bridged ? bridged->bridges : 0;
     if (bridged) {
       counts["longest_bridge"] = bridged->longestBridge;
@@ -312,9 +312,9 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
   // follows its scanner or its mesh, and every k-th point would not be spread evenly.
   std::vector<glm::vec3> sample;
   std::vector<glm::vec3> sampleNormals;
-  const bool subsample = points.size() > kMaxReconstructionPoints;
-  const double keep = subsample ? double(kReconstructionSample) / double(points.size()) : 1.0;
-  Random random(kReconstructionSampleSeed);
+  const bool subsample = points.size() > tuning::kMaxReconstructionPoints;
+  const double keep = subsample ? double(tuning::kReconstructionSample) / double(points.size()) : 1.0;
+  Random random(tuning::kReconstructionSampleSeed);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (subsample && random.uniform() >= keep) continue;
     sample.push_back(points[i]);
@@ -323,7 +323,7 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
   const double stride = 1.0 / keep;
 
   StepTimer outlierStep(out.steps, "sample_outliers");
-  const std::vector<std::uint32_t> inliers = inlierIndices(sample, kOutlierSpacings);
+  const std::vector<std::uint32_t> inliers = inlierIndices(sample, tuning::kOutlierSpacings);
   outlierStep.counts()["sample"] = sample.size();
   outlierStep.counts()["outliers"] = sample.size() - inliers.size();
   outlierStep.close();
@@ -344,7 +344,7 @@ TriangleSoup cloudProxy(const std::vector<glm::vec3>& points, const std::vector<
     normalStep.counts()["unoriented"] = estimated.unoriented;
     normalStep.counts()["outside_largest_piece"] = estimated.outsideLargestPiece();
     normalStep.close();
-    if (double(estimated.outsideLargestPiece()) > kMaxUnorientedShare * double(clean.size())) {
+    if (double(estimated.outsideLargestPiece()) > tuning::kMaxUnorientedShare * double(clean.size())) {
       if (std::optional<TriangleSoup> slab = heightFieldProxy(clean, estimated.normals, diagonal, spacing, out)) {
         out.source = ProxySource::HeightField;
         return std::move(*slab);
@@ -408,7 +408,7 @@ void orientDataLikeProxy(PreparedTarget& out, double spacing, std::vector<glm::v
     return;
   }
   StepTimer step(out.steps, "data_outliers");
-  const float reach = float(kOutlierSurfaceSpacings * spacing);
+  const float reach = float(tuning::kOutlierSurfaceSpacings * spacing);
   std::vector<glm::vec3> normals(out.dataPoints.size());
   std::vector<std::uint8_t> keep(out.dataPoints.size(), 0);
   tbb::parallel_for(std::size_t(0), out.dataPoints.size(), [&](std::size_t i) {
@@ -463,9 +463,9 @@ nlohmann::json PreparedTarget::toJson() const {
 
 std::string targetPointsProblem(std::span<const glm::vec3> finitePoints) {
   if (finitePoints.empty()) return "has no finite point";
-  if (finitePoints.size() < kMinTargetPoints)
+  if (finitePoints.size() < tuning::kMinTargetPoints)
     return "has only " + std::to_string(finitePoints.size()) + " distinct finite point" + (finitePoints.size() == 1 ? "" : "s") +
-           "; a target needs at least " + std::to_string(kMinTargetPoints);
+           "; a target needs at least " + std::to_string(tuning::kMinTargetPoints);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const glm::vec3& p : finitePoints) mean += Eigen::Vector3d(p.x, p.y, p.z);
   mean /= double(finitePoints.size());
@@ -476,7 +476,7 @@ std::string targetPointsProblem(std::span<const glm::vec3> finitePoints) {
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   const Eigen::Vector3d extent = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt();  // ascending
-  if (extent[1] <= kCollinearShare * extent[2]) return "has all its points on one line";
+  if (extent[1] <= tuning::kCollinearShare * extent[2]) return "has all its points on one line";
   return {};
 }
 
@@ -510,7 +510,7 @@ PreparedTarget prepareTarget(const Mesh& target, const std::string& label) {
     out.proxy = cloudProxy(part.soup.positions, part.normals, diagonal, out, cloudSpacing);
   }
 
-  if (out.proxy.triangles.size() > kMaxProxyTriangles) {
+  if (out.proxy.triangles.size() > tuning::kMaxProxyTriangles) {
     // A proxy this large is made anew, coarser, as a point cloud's is: from a random subsample of
     // its vertices with their normals (a Poisson surface; a wrap if that fails), in a scratch
     // preparation whose steps are listed after this one. The data keeps every triangle.
@@ -528,12 +528,12 @@ PreparedTarget prepareTarget(const Mesh& target, const std::string& label) {
     out.simplified = true;
     out.proxyHoldsData = false;
     out.proxyOnData.clear();
-    if (!out.isPointCloud()) out.snapReach = std::max(out.snapReach, kSimplifiedSnapReachShare * diagonal);
+    if (!out.isPointCloud()) out.snapReach = std::max(out.snapReach, tuning::kSimplifiedSnapReachShare * diagonal);
   }
   if (out.source != ProxySource::Input) orientDataLikeProxy(out, cloudSpacing, part.normals);
-  if (out.isPointCloud()) out.supportReach = kCloudSupportSpacings * out.dataSpacing;
+  if (out.isPointCloud()) out.supportReach = tuning::kCloudSupportSpacings * out.dataSpacing;
   else if (out.source == ProxySource::Wrapped || out.simplified) out.supportReach = out.snapReach;
-  else out.supportReach = kSimplifiedSnapReachShare * diagonal;
+  else out.supportReach = tuning::kSimplifiedSnapReachShare * diagonal;
   out.seconds = secondsSince(started);
   return out;
 }

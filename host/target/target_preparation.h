@@ -77,7 +77,7 @@ struct PreparedTarget {
 };
 
 /// Prepares a target read from `label`. Throws InputError (exit 2) only when the target has
-/// nothing to fit: no finite point, fewer than kMinTargetPoints, or all points on one line.
+/// nothing to fit: no finite point, fewer than tuning::kMinTargetPoints, or all points on one line.
 PreparedTarget prepareTarget(const Mesh& target, const std::string& label);
 
 /// Why the points (distinct and finite) cannot be fitted as a target ("has no finite point"), or

@@ -7,9 +7,9 @@
 
 #include <random>
 
-#include "surface/face_orientation.h"
-#include "surface/face_on_target.h"
 #include "fit/star_mover.h"
+#include "surface/face_on_target.h"
+#include "surface/face_orientation.h"
 
 using namespace sdm;
 

@@ -13,6 +13,7 @@
 #include "output_checks.h"
 #include "progress_sinks.h"
 #include "core/errors.h"
+#include "core/tuning.h"
 #include "eval/quality.h"
 #include "io/atomic_file.h"
 #include "io/attribute_loss.h"
@@ -59,17 +60,19 @@ void addFitCommand(CLI::App& app) {
   command->add_option("--density", o->density,
                       "Vertex density: auto (feature for --method sdm, else uniform), uniform, feature (more vertices where "
                       "the target is thinner than the faces; sdm only) or curvature (eq. 19)");
-  command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19; default 0.2)")->check(within(ranges::kBeta));
+  command->add_option("--beta", f.beta, "Curvature density floor beta (eq. 19)")->capture_default_str()->check(within(ranges::kBeta));
   command->add_option("--target-points", f.targetPoints, "Resample the target with N control points (default 0: its vertices)")
       ->check(within(ranges::kTargetPoints));
   command->add_option("--placement", o->placement, "auto (template encloses target / primitive placed in template) or none");
   command->add_option("--primitive-scale", o->request.primitiveFraction,
-                      "Size of an automatically placed primitive target relative to the template (default 0.6)")
+                      "Size of an automatically placed primitive target relative to the template")
+      ->capture_default_str()
       ->check(within(ranges::kPrimitiveScale));
   command->add_option("--eta0", f.eta0,
-                      "Selections per learning pass, in units of max(control points, vertices) (default 1; paper and som 10)")
+                      "Selections per learning pass, in units of max(control points, vertices) (default " +
+                          CLI::detail::to_string(tuning::kSdmEta0) + "; paper and som " + CLI::detail::to_string(tuning::kPaperEta0) + ")")
       ->check(within(ranges::kEta0));
-  command->add_option("--eta1", f.eta1, "Learning restarts after foldovers (paper method; default 5)")->check(within(ranges::kEta1));
+  command->add_option("--eta1", f.eta1, "Learning restarts after foldovers (paper method; default " + std::to_string(tuning::kPaperEta1) + ")")->check(within(ranges::kEta1));
   command->add_option("--finish-sweeps", f.finishSweeps, "Relaxation sweeps of the fold-free finish (default 0: automatic)")
       ->check(within(ranges::kFinishSweeps));
   command->add_option("--finish-pull-sweeps", f.finishPullSweeps, "Sweeps over which the pull toward the learned correspondences fades")

@@ -32,7 +32,7 @@ inline constexpr NumberRange kTargetPoints{0, 20000000, true};
 /// The primitive target sits inside the template (the paper's assumption 2): at most its size.
 inline constexpr NumberRange kPrimitiveScale{0.01, 1, false};
 /// Selections per pass in units of max(control points, vertices): the paper uses 1 to 10;
-/// the product is also capped (fit/fit_options.h, kMaxSelectionsPerPass).
+/// the product is also capped (core/tuning.h, kMaxSelectionsPerPass).
 inline constexpr NumberRange kEta0{0.001, 1000, false};
 /// Restarts after foldovers (the paper: 5 to 7); each is a whole learning pass.
 inline constexpr NumberRange kEta1{0, 100, true};

@@ -8,18 +8,15 @@
 #include <optional>
 
 #include "commands.h"
+#include "option_ranges.h"
+#include "output_checks.h"
 #include "core/errors.h"
-#include "eval/data_support.h"
-#include "pipeline/fit_job.h"
 #include "eval/quality.h"
-#include "eval/face_orientation.h"
-#include "fit/target_surface.h"
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
 #include "mesh/weld.h"
-#include "option_ranges.h"
-#include "output_checks.h"
+#include "pipeline/fit_job.h"
 #include "primitives/primitives.h"
 #include "render/colour_map.h"
 #include "render/error_colouring.h"
@@ -27,6 +24,9 @@
 #include "render/legend.h"
 #include "render/palette.h"
 #include "render/renderer.h"
+#include "surface/data_support.h"
+#include "surface/face_orientation.h"
+#include "surface/target_surface.h"
 
 namespace sdm::cli {
 namespace {
