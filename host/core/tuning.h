@@ -71,6 +71,13 @@ inline constexpr double kFeatureMaxDensity = 64.0;
 /// 7.5 degrees, fine enough to find the opening between its placed neighbours.
 inline constexpr int kEmbeddingDirections = 48;
 
+// ---- Reading polygons (io/polygon_list.h) ----
+
+/// Corners (count) up to which a polygon that is not convex is triangulated by ear clipping:
+/// clipping costs up to n^2 times its reflex corners, and the large polygons of real files (caps,
+/// discs) are convex; a larger non-convex one keeps the halving, which may overlap itself.
+inline constexpr std::size_t kMaxEarClippedCorners = 2048;
+
 // ---- Sphere maps ----
 
 /// Radial projection is kept while it spreads area at most this unevenly (ratio of the 95th to

@@ -184,7 +184,7 @@ class ObjReader {
            std::to_string(std::uint64_t{*vertex} + 1) +
            " after leaving it; a polygon's corners must be distinct");
     document_->polygons.add(corners_);
-    appendPolygonTriangles(corners_, triangles_);
+    appendPolygonTriangles(corners_, positions_, triangles_);
   }
 
   Mesh finish() {
@@ -265,7 +265,7 @@ class ObjReader {
     const PolygonList& polygons = document_->polygons;
     for (std::size_t f = 0; f < polygons.size(); ++f)
       split.polygons.add(std::span(meshCorners).subspan(polygons.offsets[f], polygons.offsets[f + 1] - polygons.offsets[f]));
-    appendPolygonTriangles(split.polygons, mesh.triangles);
+    appendPolygonTriangles(split.polygons, mesh.positions, mesh.triangles);
     // Which mesh vertices' new normals each `vn` line gets.
     auto& uses = document_->normalUses;
     uses.clear();
@@ -463,9 +463,9 @@ void writeObj(const Mesh& mesh, std::ostream& out) {
   const auto* document = dynamic_cast<const ObjDocument*>(mesh.source.get());
   const bool same = document != nullptr && (document->isSplit()
                                                 ? document->split.fileVertex.size() == mesh.vertexCount() &&
-                                                      isTriangulationOf(mesh.triangles, document->split.polygons)
+                                                      isTriangulationOf(mesh.triangles, document->split.polygons, mesh.positions)
                                                 : document->positionLines.size() == mesh.vertexCount() &&
-                                                      isTriangulationOf(mesh.triangles, document->polygons));
+                                                      isTriangulationOf(mesh.triangles, document->polygons, mesh.positions));
   if (same)
     writeFromDocument(mesh, *document, buffer);
   else

@@ -233,7 +233,7 @@ class OffReader {
         fail(face() + " comes back to vertex " + std::to_string(*vertex) +
              " after leaving it; a polygon's corners must be distinct");
       polygons_.add(corners);
-      appendPolygonTriangles(corners, triangles_);
+      appendPolygonTriangles(corners, positions_, triangles_);
       keepExtra(faceExtras_, f,
                 tokens_.size() > size + 1 ? spanOfTokens(tokens_[size + 1], tokens_.back()) : "");
     }
@@ -392,7 +392,7 @@ void writeOff(const Mesh& mesh, std::ostream& out) {
   OutputBuffer buffer(out);
   const auto* document = dynamic_cast<const OffDocument*>(mesh.source.get());
   if (document != nullptr && document->vertexCount == mesh.vertexCount() &&
-      isTriangulationOf(mesh.triangles, document->polygons))
+      isTriangulationOf(mesh.triangles, document->polygons, mesh.positions))
     writeFromDocument(mesh, *document, buffer);
   else
     writeGeneric(mesh, buffer);

@@ -380,7 +380,7 @@ Mesh readPly(const std::filesystem::path& path) {
       polygon.clear();
       for (std::size_t c = list.listOffsets[f]; c < list.listOffsets[f + 1]; ++c)
         polygon.push_back(static_cast<std::uint32_t>(list.values[c]));  // checked while read
-      appendPolygonTriangles(polygon, mesh.triangles);
+      appendPolygonTriangles(polygon, mesh.positions, mesh.triangles);
     }
   }
   if (faces.element == kNone) appendTriangleStrips(path, *document, vertices->count, mesh.triangles);

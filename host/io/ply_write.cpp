@@ -156,7 +156,7 @@ bool documentFits(const Mesh& mesh, const PlyDocument& document) {
   polygons.indices.reserve(list->values.size());
   polygons.offsets.assign(list->listOffsets.begin(), list->listOffsets.end());
   for (double index : list->values) polygons.indices.push_back(static_cast<std::uint32_t>(index));
-  return isTriangulationOf(mesh.triangles, polygons);
+  return isTriangulationOf(mesh.triangles, polygons, mesh.positions);
 }
 
 void writeFromDocument(const Mesh& mesh, const PlyDocument& document, OutputBuffer& buffer) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "core/tuning.h"
+#include "io/ear_clipping.h"
+
 namespace sdm {
 namespace {
 
@@ -24,16 +27,28 @@ void PolygonList::add(std::span<const std::uint32_t> corners) {
   offsets.push_back(indices.size());
 }
 
-void appendPolygonTriangles(std::span<const std::uint32_t> polygon, std::vector<glm::uvec3>& triangles) {
+void appendPolygonTriangles(std::span<const std::uint32_t> polygon, std::span<const glm::vec3> positions,
+                            std::vector<glm::uvec3>& triangles) {
   if (polygon.size() < 3) return;
+  if (polygon.size() > 3 && polygon.size() <= tuning::kMaxEarClippedCorners) {
+    std::vector<glm::vec3> corners(polygon.size());
+    for (std::size_t i = 0; i < polygon.size(); ++i) corners[i] = positions[polygon[i]];
+    const std::vector<glm::dvec2> projected = projectOntoPolygonPlane(corners);
+    std::vector<glm::uvec3> local;
+    if (!projected.empty() && !isConvexPolygon(projected) && clipEars(projected, local)) {
+      for (const glm::uvec3& t : local) triangles.emplace_back(polygon[t.x], polygon[t.y], polygon[t.z]);
+      return;
+    }
+  }
   auto emit = [&](std::size_t a, std::size_t m, std::size_t b) {
     triangles.emplace_back(polygon[a], polygon[m], polygon[b]);
   };
   splitChain(0, polygon.size() - 1, emit);
 }
 
-void appendPolygonTriangles(const PolygonList& polygons, std::vector<glm::uvec3>& triangles) {
-  for (std::size_t p = 0; p < polygons.size(); ++p) appendPolygonTriangles(polygons.polygon(p), triangles);
+void appendPolygonTriangles(const PolygonList& polygons, std::span<const glm::vec3> positions,
+                            std::vector<glm::uvec3>& triangles) {
+  for (std::size_t p = 0; p < polygons.size(); ++p) appendPolygonTriangles(polygons.polygon(p), positions, triangles);
 }
 
 std::optional<std::uint32_t> revisitedVertex(std::span<const std::uint32_t> polygon,
@@ -49,19 +64,12 @@ std::optional<std::uint32_t> revisitedVertex(std::span<const std::uint32_t> poly
   return *repeat;
 }
 
-bool isTriangulationOf(std::span<const glm::uvec3> triangles, const PolygonList& polygons) {
-  std::size_t t = 0;
-  bool same = true;
-  for (std::size_t p = 0; p < polygons.size() && same; ++p) {
-    const auto polygon = polygons.polygon(p);
-    if (polygon.size() < 3) continue;
-    auto compare = [&](std::size_t a, std::size_t m, std::size_t b) {
-      same = same && t < triangles.size() && triangles[t] == glm::uvec3(polygon[a], polygon[m], polygon[b]);
-      ++t;
-    };
-    splitChain(0, polygon.size() - 1, compare);
-  }
-  return same && t == triangles.size();
+bool isTriangulationOf(std::span<const glm::uvec3> triangles, const PolygonList& polygons,
+                       std::span<const glm::vec3> positions) {
+  std::vector<glm::uvec3> expected;
+  expected.reserve(triangles.size());
+  appendPolygonTriangles(polygons, positions, expected);
+  return std::equal(triangles.begin(), triangles.end(), expected.begin(), expected.end());
 }
 
 }  // namespace sdm

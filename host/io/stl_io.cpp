@@ -142,7 +142,7 @@ class AsciiStlReader {
     cornerIndices_.resize(polygon_.size());
     for (std::uint32_t i = 0; i < cornerIndices_.size(); ++i) cornerIndices_[i] = i;
     facetTriangles_.clear();
-    appendPolygonTriangles(cornerIndices_, facetTriangles_);
+    appendPolygonTriangles(cornerIndices_, polygon_, facetTriangles_);
     for (const glm::uvec3& t : facetTriangles_)
       corners_.insert(corners_.end(), {polygon_[t.x], polygon_[t.y], polygon_[t.z]});
     expect("endfacet");

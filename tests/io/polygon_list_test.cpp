@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <map>
 #include <numeric>
@@ -25,10 +26,25 @@ std::vector<std::uint32_t> iota(std::size_t n) {
   return corners;
 }
 
-std::vector<glm::uvec3> triangulate(const std::vector<std::uint32_t>& polygon) {
+// The corners of a regular n-gon on the unit circle in the plane z = 0.
+std::vector<glm::vec3> circle3(std::size_t n) {
+  std::vector<glm::vec3> points(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = 2.0 * M_PI * double(i) / double(n);
+    points[i] = {float(std::cos(angle)), float(std::sin(angle)), 0.0f};
+  }
+  return points;
+}
+
+std::vector<glm::uvec3> triangulate(const std::vector<std::uint32_t>& polygon,
+                                    const std::vector<glm::vec3>& positions) {
   std::vector<glm::uvec3> triangles;
-  appendPolygonTriangles(polygon, triangles);
+  appendPolygonTriangles(polygon, positions, triangles);
   return triangles;
+}
+
+std::vector<glm::uvec3> triangulate(const std::vector<std::uint32_t>& polygon) {
+  return triangulate(polygon, circle3(*std::max_element(polygon.begin(), polygon.end()) + 1));
 }
 
 // The corners of a regular n-gon on the unit circle.
@@ -97,16 +113,99 @@ TEST_CASE("polygons: writers recognise the triangulation, and only it", "[io][po
   polygons.add(iota(4));
   polygons.add(iota(9));
   std::vector<glm::uvec3> triangles;
-  appendPolygonTriangles(polygons, triangles);
+  appendPolygonTriangles(polygons, circle3(9), triangles);
   CHECK(triangles.size() == 1 + 2 + 7);
-  CHECK(isTriangulationOf(triangles, polygons));
+
+  CHECK(isTriangulationOf(triangles, polygons, circle3(9)));
 
   std::vector<glm::uvec3> fan;
   for (const auto& polygon : {iota(3), iota(4), iota(9)})
     for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) fan.emplace_back(0, i, i + 1);
-  CHECK_FALSE(isTriangulationOf(fan, polygons));
+  CHECK_FALSE(isTriangulationOf(fan, polygons, circle3(9)));
   triangles.pop_back();
-  CHECK_FALSE(isTriangulationOf(triangles, polygons));
+  CHECK_FALSE(isTriangulationOf(triangles, polygons, circle3(9)));
+}
+
+namespace {
+
+// Signed area of each triangle in the plane z = 0, and their sum.
+std::pair<double, double> smallestAndTotalArea(const std::vector<glm::uvec3>& triangles, const std::vector<glm::vec3>& p) {
+  double smallest = 1e300, total = 0.0;
+  for (const glm::uvec3& t : triangles) {
+    const double area = signedArea({p[t.x].x, p[t.x].y}, {p[t.y].x, p[t.y].y}, {p[t.z].x, p[t.z].y});
+    smallest = std::min(smallest, area);
+    total += area;
+  }
+  return {smallest, total};
+}
+
+}  // namespace
+
+TEST_CASE("polygons: a polygon that is not convex is tiled without covering its notches", "[io][polygon]") {
+  // An L (area 3) and a dart whose reflex corner is corner 1 (area 1): halving would cover the
+  // notch and turn a triangle over.
+  const std::vector<glm::vec3> ell = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+  const std::vector<glm::vec3> dart = {{2, 0, 0}, {0.5f, 0.5f, 0}, {0, 2, 0}, {0, 0, 0}};
+  for (const auto& [shape, area] : {std::pair(ell, 3.0), std::pair(dart, 1.0)}) {
+    for (std::uint32_t rotation = 0; rotation < shape.size(); ++rotation) {
+      INFO("corners " << shape.size() << ", starting at corner " << rotation);
+      std::vector<std::uint32_t> polygon(shape.size());
+      for (std::uint32_t i = 0; i < shape.size(); ++i) polygon[i] = (i + rotation) % shape.size();
+      const auto triangles = triangulate(polygon, shape);
+      REQUIRE(triangles.size() == shape.size() - 2);
+      const auto [smallest, total] = smallestAndTotalArea(triangles, shape);
+      CHECK(smallest > 0.0);
+      CHECK(total == Approx(area));
+      PolygonList polygons;
+      polygons.add(polygon);
+      CHECK(isTriangulationOf(triangles, polygons, shape));
+    }
+  }
+  // The same L standing in the plane x = 1, seen from -x: the Newell normal finds its plane.
+  std::vector<glm::vec3> standing;
+  for (const glm::vec3& p : ell) standing.emplace_back(1.0f, p.y, p.x);
+  const auto triangles = triangulate(iota(6), standing);
+  double total = 0.0;
+  for (const glm::uvec3& t : triangles) {
+    const glm::dvec3 a(standing[t.x]), b(standing[t.y]), c(standing[t.z]);
+    const double area = 0.5 * glm::cross(b - a, c - a).x;
+    CHECK(area < 0.0);  // the corners run clockwise seen from +x
+    total += area;
+  }
+  CHECK(total == Approx(-3.0));
+}
+
+TEST_CASE("polygons: a polygon that crosses itself keeps the halving", "[io][polygon]") {
+  const std::vector<glm::vec3> bowtie = {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}};
+  CHECK(triangulate(iota(4), bowtie) == std::vector<glm::uvec3>{{0, 1, 2}, {0, 2, 3}});
+}
+
+TEST_CASE("polygons: an OFF solid with L-shaped faces reads as a surface that does not overlap itself, and "
+          "writes its faces back", "[io][polygon]") {
+  // An L-shaped prism: its top and bottom are L hexagons.
+  const std::string off =
+      "OFF\n12 8 0\n0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 1\n2 0 1\n2 1 1\n1 1 1\n1 2 1\n0 2 1\n"
+      "6 5 4 3 2 1 0\n6 6 7 8 9 10 11\n4 0 1 7 6\n4 1 2 8 7\n4 2 3 9 8\n4 3 4 10 9\n4 4 5 11 10\n4 5 0 6 11\n";
+  const auto dir = scratchDir("polygon-off");
+  const Mesh mesh = readMesh(writeScratchFile(dir, "ell.off", off));
+  REQUIRE(mesh.faceCount() == 2 * 4 + 6 * 2);
+  double volume = 0.0;  // of a closed surface: 3 when no triangle covers a notch
+  for (const glm::uvec3& t : mesh.triangles)
+    volume += glm::dot(glm::dvec3(mesh.positions[t.x]), glm::cross(glm::dvec3(mesh.positions[t.y]), glm::dvec3(mesh.positions[t.z]))) / 6.0;
+  CHECK(volume == Approx(3.0));
+  const auto written = dir / "ell-out.off";
+  writeMesh(mesh, written);
+  CHECK(readFile(written).find("\n6 5 4 3 2 1 0\n") != std::string::npos);
+  CHECK(readMesh(written).triangles == mesh.triangles);
+
+  // Corner 3 moved out to (2, 2): the bottom is a convex square now, which a reader would halve,
+  // so the writer gives triangles and the face list still reads back as it is.
+  Mesh moved = mesh;
+  moved.positions[3] = {2.0f, 2.0f, 0.0f};
+  const auto movedPath = dir / "moved.off";
+  writeMesh(moved, movedPath);
+  CHECK(readFile(movedPath).find("\n6 5 4 3 2 1 0\n") == std::string::npos);
+  CHECK(readMesh(movedPath).triangles == moved.triangles);
 }
 
 TEST_CASE("polygons: a polygon that comes back to a vertex is found", "[io][polygon]") {
