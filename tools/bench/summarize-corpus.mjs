@@ -2,9 +2,10 @@
 // summary against the corpus targets, and one row per case and seed.
 // Usage: node summarize-corpus.mjs STAMP MACHINE REPORT.json...
 import { readFileSync, existsSync } from "node:fs";
+import { misses } from "./targets.mjs";
 
-// The targets of the fit issue and of the corpus issue, in the units the reports use.
-const target = { coverage: 0.995, p95Percent: 0.3, maxPercent: 2, caseSeconds: 60, medianL5Seconds: 4, cowL4Seconds: 5, bunnySphereSeconds: 3, share: 0.98 };
+// The corpus issue's targets on top of the fit issue's (targets.mjs), in the reports' units.
+const goal = { caseSeconds: 60, medianL5Seconds: 4, cowL4Seconds: 5, bunnySphereSeconds: 3, share: 0.98 };
 
 const [stamp, machine, ...files] = process.argv.slice(2);
 
@@ -15,22 +16,6 @@ function kindOf(name) {
   return "mesh -> mesh";
 }
 
-// Mesh -> sphere is judged on the sphere by its faces alone (0 flipped, 0 crossing, 0 degenerate):
-// a coarse template's chords cannot lie within 0.3 % of the sphere, whatever the fit does.
-function misses(kind, q) {
-  const out = [];
-  if (q.flipped_faces > 0) out.push("flipped");
-  if (q.self_intersecting_pairs > 0) out.push("crossing");
-  if (kind === "mesh -> sphere") {
-    if (q.degenerate_faces > 0) out.push("degenerate");
-    return out;
-  }
-  if (q.coverage < target.coverage) out.push("coverage");
-  if (q.output_to_target.p95_percent > target.p95Percent) out.push("p95");
-  if (q.output_to_target.max_percent > target.maxPercent) out.push("max");
-  return out;
-}
-
 const rows = files.map((file) => {
   const m = file.match(/([^/]*)-seed(\d+)\.json$/);
   const name = m[1];
@@ -38,7 +23,7 @@ const rows = files.map((file) => {
   if (existsSync(`${file}.timeout`)) return { ...row, status: "timeout", seconds: Number(readFileSync(`${file}.timeout`, "utf8")), misses: ["timeout"] };
   if (!existsSync(file)) return { ...row, status: "failed", seconds: NaN, misses: ["failed"] };
   const r = JSON.parse(readFileSync(file, "utf8"));
-  return { ...row, status: "ok", seconds: r.wall_seconds, memory: r.peak_memory_mb, q: r.quality, misses: misses(row.kind, r.quality) };
+  return { ...row, status: "ok", seconds: r.wall_seconds, memory: r.peak_memory_mb, q: r.quality, misses: misses(r.quality, { onPrimitive: row.kind === "mesh -> sphere" }) };
 });
 
 const median = (xs) => {
@@ -72,12 +57,12 @@ lines.push("## Summary");
 lines.push("");
 lines.push("| target | goal | measured | |");
 lines.push("| --- | --- | --- | --- |");
-lines.push(`| cases and seeds meeting every quality target | >= ${100 * target.share} % | ${good} of ${rows.length} (${(100 * share).toFixed(1)} %) | ${verdict(share >= target.share)} |`);
-lines.push(`| median sphere:L5 fit | <= ${target.medianL5Seconds} s | ${fmt(median(seconds(l5)))} | ${verdict(median(seconds(l5)) <= target.medianL5Seconds, l5.length > 0)} |`);
-lines.push(`| worst case | <= ${target.caseSeconds} s | ${fmt(worstAll?.seconds ?? NaN)}: ${label(worstAll)} | ${verdict(rows.every((r) => r.status !== "timeout" && r.seconds <= target.caseSeconds))} |`);
-lines.push(`| worst mesh -> mesh pair | <= ${target.caseSeconds} s | ${fmt(worstPair?.seconds ?? NaN)}: ${label(worstPair)} | ${verdict(pairs.every((r) => r.status === "ok" && r.seconds <= target.caseSeconds), pairs.length > 0)} |`);
-lines.push(`| sphere:L4 -> cow, every seed | <= ${target.cowL4Seconds} s | ${cowL4.map((r) => fmt(r.seconds)).join(", ") || "-"} | ${verdict(cowL4.every((r) => r.seconds <= target.cowL4Seconds), cowL4.length > 0)} |`);
-lines.push(`| bunny00 -> sphere | <= ${target.bunnySphereSeconds} s | ${bunnySphere.map((r) => fmt(r.seconds)).join(", ") || "-"} | ${verdict(bunnySphere.every((r) => r.seconds <= target.bunnySphereSeconds), bunnySphere.length > 0)} |`);
+lines.push(`| cases and seeds meeting every quality target | >= ${100 * goal.share} % | ${good} of ${rows.length} (${(100 * share).toFixed(1)} %) | ${verdict(share >= goal.share)} |`);
+lines.push(`| median sphere:L5 fit | <= ${goal.medianL5Seconds} s | ${fmt(median(seconds(l5)))} | ${verdict(median(seconds(l5)) <= goal.medianL5Seconds, l5.length > 0)} |`);
+lines.push(`| worst case | <= ${goal.caseSeconds} s | ${fmt(worstAll?.seconds ?? NaN)}: ${label(worstAll)} | ${verdict(rows.every((r) => r.status !== "timeout" && r.seconds <= goal.caseSeconds))} |`);
+lines.push(`| worst mesh -> mesh pair | <= ${goal.caseSeconds} s | ${fmt(worstPair?.seconds ?? NaN)}: ${label(worstPair)} | ${verdict(pairs.every((r) => r.status === "ok" && r.seconds <= goal.caseSeconds), pairs.length > 0)} |`);
+lines.push(`| sphere:L4 -> cow, every seed | <= ${goal.cowL4Seconds} s | ${cowL4.map((r) => fmt(r.seconds)).join(", ") || "-"} | ${verdict(cowL4.every((r) => r.seconds <= goal.cowL4Seconds), cowL4.length > 0)} |`);
+lines.push(`| bunny00 -> sphere | <= ${goal.bunnySphereSeconds} s | ${bunnySphere.map((r) => fmt(r.seconds)).join(", ") || "-"} | ${verdict(bunnySphere.every((r) => r.seconds <= goal.bunnySphereSeconds), bunnySphere.length > 0)} |`);
 lines.push(`| median of all cases | | ${fmt(median(seconds(rows)))} | |`);
 lines.push("");
 for (const kind of ["sphere:L4 -> mesh", "sphere:L5 -> mesh", "mesh -> sphere", "mesh -> mesh"]) {
