@@ -367,7 +367,17 @@ void runSdm(FitRun& run) {
         SilentProgress silent;
         return targetSphereMap(target, silent);
       });
-  learn(run, false);
+  // Onto a sphere the learning would only choose the turn of the template's sphere map, and every
+  // turn fits a sphere as well as another: the placed template's own directions give it. With
+  // features the learning places them, and with curvature density its correspondences steer the
+  // finish's learning on the sphere, so those run it.
+  if (run.problem.targetIsSphere && run.problem.features.empty() && run.density != DensityMode::Curvature) {
+    run.phases["learning"] = 0.0;
+    run.report["learning"] = {{"passes", nlohmann::json::array()}, {"restarts", 0},
+                              {"skipped", "onto a sphere, the placed template gives the turn"}};
+  } else {
+    learn(run, false);
+  }
   finishOnMesh(run, targetMap);
 }
 

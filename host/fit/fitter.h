@@ -27,6 +27,7 @@ struct FitProblem {
   std::vector<glm::vec3> rest;   // template positions as modelled: the shapes the finish keeps
   std::vector<glm::uvec3> triangles;
   const TargetSurface* target = nullptr;
+  bool targetIsSphere = false;  // a sphere primitive: every turn of a sphere map fits it as well
   std::vector<ResolvedFeature> features;
 };
 

@@ -236,6 +236,7 @@ PreparedFit prepareFit(const FitRequest& request) {
   out.problem.rest = out.welded.positions;
   out.problem.triangles = out.welded.triangles;
   out.problem.target = out.target.get();
+  out.problem.targetIsSphere = out.targetIsPrimitive && targetSpec.kind == "sphere";
   for (const FeaturePair& f : features) {
     glm::vec3 point = out.frame && !f.targetVertex ? out.frame->apply(f.point) : f.point;
     if (f.targetVertex) {

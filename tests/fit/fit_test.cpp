@@ -60,6 +60,19 @@ TEST_CASE("CGAL's blobby onto a sphere: every vertex on it, nothing flipped", "[
   for (const glm::vec3& p : run.outcome.positions) REQUIRE(std::fabs(glm::length(glm::dvec3(p) - centre) - radius) < 1e-5 * radius);
 }
 
+TEST_CASE("onto a sphere the learning does not run, and onto an ellipsoid it does", "[fit]") {
+  // Every turn of the template's sphere map fits a sphere alike; the placed template gives it.
+  FitOptions options;
+  const test::FitRun one = test::runFitJob(test::cgalMesh("blobby").string(), "sphere", options);
+  CHECK(one.outcome.report["learning"]["passes"].empty());
+  CHECK(one.outcome.report["learning"].contains("skipped"));
+  CHECK(one.quality.flippedFaces == 0);
+  CHECK(one.quality.selfIntersectingPairs == 0);
+  // Onto an ellipsoid the learning's correspondences choose the turn: it runs.
+  const test::FitRun ellipsoid = test::runFitJob(test::cgalMesh("blobby").string(), "ellipsoid", options);
+  CHECK_FALSE(ellipsoid.outcome.report["learning"]["passes"].empty());
+}
+
 TEST_CASE("the same seed gives the same fit, another seed another one", "[fit]") {
   FitOptions options;
   options.seed = 7;
