@@ -93,7 +93,7 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   FaceOrientation orientation = classifyFaceOrientation(positions, triangles, target, support ? &*support : nullptr);
   report.flippedFaces = orientation.flipped.size();
   report.flippedFaceList = std::move(orientation.flipped);
-  report.degenerateFaces = orientation.degenerate;
+  report.degenerateFaces = orientation.degenerate.size();
 
   const TriangleScene outputScene(positions, triangles);
   const std::vector<FacePair> crossing = findSelfIntersections(outputScene);

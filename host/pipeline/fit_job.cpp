@@ -268,10 +268,7 @@ nlohmann::json moveOntoData(const PreparedFit& prepared, std::vector<glm::vec3>&
     const FaceOrientation orientation = classifyFaceOrientation(at, triangles, *prepared.target, &support);
     std::vector<std::uint8_t> bad(triangles.size(), 0);
     for (std::uint32_t f : orientation.flipped) bad[f] = 1;
-    for (std::uint32_t f = 0; f < triangles.size(); ++f) {
-      const glm::uvec3 t = triangles[f];
-      if (isDegenerateTriangle(glm::dvec3(at[t.x]), glm::dvec3(at[t.y]), glm::dvec3(at[t.z]))) bad[f] = 1;
-    }
+    for (std::uint32_t f : orientation.degenerate) bad[f] = 1;
     for (const FacePair& pair : findSelfIntersections(TriangleScene(at, triangles))) bad[pair.first] = bad[pair.second] = 1;
     std::vector<std::uint32_t> list;
     for (std::uint32_t f = 0; f < triangles.size(); ++f)

@@ -36,7 +36,7 @@ FaceOrientation classifyFaceOrientation(std::span<const glm::vec3> positions, st
   FaceOrientation result;
   for (std::uint32_t f = 0; f < states.size(); ++f) {
     if (states[f] == FaceState::Flipped) result.flipped.push_back(f);
-    else if (states[f] == FaceState::Degenerate) ++result.degenerate;
+    else if (states[f] == FaceState::Degenerate) result.degenerate.push_back(f);
   }
   return result;
 }

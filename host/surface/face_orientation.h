@@ -15,7 +15,7 @@ namespace sdm {
 
 struct FaceOrientation {
   std::vector<std::uint32_t> flipped;  // ascending face indices
-  std::size_t degenerate = 0;          // faces without a usable normal, never counted as flipped
+  std::vector<std::uint32_t> degenerate;  // ascending: faces without a usable normal, never counted as flipped
 };
 
 /// Each face judged by faceOnTarget (surface/face_on_target.h), the rule the finish repairs by; a face that

@@ -63,7 +63,7 @@ TEST_CASE("the finish and sdm eval call the same faces flipped on a crease of th
     flipped += byFinish;
     disagreements += byFinish != bool(flippedByEval[f]);
   }
-  CHECK(judged.degenerate == 0);
+  CHECK(judged.degenerate.empty());
   CHECK(flipped > 0);
   CHECK(flipped < triangles.size());
   CHECK(disagreements == 0);
