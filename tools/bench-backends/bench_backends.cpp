@@ -217,11 +217,16 @@ int main(int argc, char** argv) {
     options.device.device = device;
     deviceName = VulkanBackend(options).device();
   }
-  std::printf("target %s; cpu backend: %d threads; vulkan backend: %s\n\n", target.c_str(), threads, deviceName.c_str());
+  // The default target named as the repository has it, not by this machine's checkout path.
+  const std::string repository = std::string(SDM_REPOSITORY_DIR) + "/";
+  const std::string shownTarget = target.rfind(repository, 0) == 0 ? target.substr(repository.size()) : target;
+  std::printf("target %s; cpu backend: %d threads; vulkan backend: %s\n\n", shownTarget.c_str(), threads, deviceName.c_str());
 
-  std::printf("| template vertices | backend | winners, 4096 queries (ms) | queries/s | same after a move, with grid rebuild (ms) "
-              "| update batch (ms) | touched vertices | face errors (ms) | faces | energies (ms) | candidates |\n");
-  std::printf("| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  if (!levels.empty()) {
+    std::printf("| template vertices | backend | winners, 4096 queries (ms) | queries/s | same after a move, with grid rebuild (ms) "
+                "| update batch (ms) | touched vertices | face errors (ms) | faces | energies (ms) | candidates |\n");
+    std::printf("| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  }
   for (int level : levels) {
     FitRequest request;
     request.templateInput = "sphere:L" + std::to_string(level);
