@@ -43,8 +43,8 @@ inline constexpr double kSdmEta0 = 1.0;
 inline constexpr double kPaperEta0 = 10.0;
 /// Restarts after foldovers (count) of the paper's method: the paper's 5-7, its lower end.
 inline constexpr int kPaperEta1 = 5;
-/// Energy-minimization sweeps (count) of the paper's method: enough for D to fall below thetaE
-/// on the public cases.
+/// Energy-minimization sweeps (count) of the paper's method, a cap: the sweeps stop once D falls
+/// below thetaE, and 20 bounds a fit that never gets there.
 inline constexpr int kPaperEnergySweeps = 20;
 /// Selections one learning pass may make: a pass makes about 120,000 a second on this project's
 /// 2-core Debian 12 machine (`sdm fit sphere:L4 assets/cow.off --method som --eta0 20`), so the
