@@ -21,21 +21,25 @@ bool inTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, c
 
 }  // namespace
 
-std::vector<glm::dvec2> projectOntoPolygonPlane(std::span<const glm::vec3> corners) {
-  const std::size_t n = corners.size();
+bool projectOntoPolygonPlane(std::span<const std::uint32_t> polygon, std::span<const glm::vec3> positions,
+                             std::vector<glm::dvec2>& projected) {
+  const std::size_t n = polygon.size();
   glm::dvec3 normal(0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec3 p(corners[i]), q(corners[(i + 1) % n]);
+    const glm::dvec3 p(positions[polygon[i]]), q(positions[polygon[(i + 1) % n]]);
     normal += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
   }
   const double length = glm::length(normal);
-  if (!(length > 0.0)) return {};
+  if (!(length > 0.0)) return false;
   normal /= length;
   const glm::dvec3 helper = std::fabs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 u = glm::normalize(glm::cross(helper, normal)), v = glm::cross(normal, u);
-  std::vector<glm::dvec2> projected(n);
-  for (std::size_t i = 0; i < n; ++i) projected[i] = {glm::dot(glm::dvec3(corners[i]), u), glm::dot(glm::dvec3(corners[i]), v)};
-  return projected;
+  projected.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3 p(positions[polygon[i]]);
+    projected[i] = {glm::dot(p, u), glm::dot(p, v)};
+  }
+  return true;
 }
 
 bool isConvexPolygon(std::span<const glm::dvec2> corners) {
@@ -44,6 +48,7 @@ bool isConvexPolygon(std::span<const glm::dvec2> corners) {
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dvec2 a = corners[(i + n - 1) % n], b = corners[i], c = corners[(i + 1) % n];
     if (cross(a, b, c) < 0.0) return false;
+    if (n <= 4) continue;  // a quad that turns left everywhere winds once
     const glm::dvec2 in = b - a, out = c - b;
     turning += std::atan2(in.x * out.y - in.y * out.x, glm::dot(in, out));
   }

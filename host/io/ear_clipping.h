@@ -9,9 +9,11 @@
 
 namespace sdm {
 
-/// The polygon's corners in its plane: projected along its Newell normal, counter-clockwise.
-/// Empty when the polygon has no area (all corners on one line or one point).
-std::vector<glm::dvec2> projectOntoPolygonPlane(std::span<const glm::vec3> corners);
+/// The corners of `polygon` (indices into `positions`) in the polygon's plane: projected along its
+/// Newell normal, counter-clockwise, into `projected`. False when the polygon has no area (all
+/// corners on one line or one point).
+bool projectOntoPolygonPlane(std::span<const std::uint32_t> polygon, std::span<const glm::vec3> positions,
+                             std::vector<glm::dvec2>& projected);
 
 /// True when the projected polygon turns left (or goes straight) at every corner and winds once.
 bool isConvexPolygon(std::span<const glm::dvec2> corners);

@@ -31,11 +31,11 @@ void appendPolygonTriangles(std::span<const std::uint32_t> polygon, std::span<co
                             std::vector<glm::uvec3>& triangles) {
   if (polygon.size() < 3) return;
   if (polygon.size() > 3 && polygon.size() <= tuning::kMaxEarClippedCorners) {
-    std::vector<glm::vec3> corners(polygon.size());
-    for (std::size_t i = 0; i < polygon.size(); ++i) corners[i] = positions[polygon[i]];
-    const std::vector<glm::dvec2> projected = projectOntoPolygonPlane(corners);
-    std::vector<glm::uvec3> local;
-    if (!projected.empty() && !isConvexPolygon(projected) && clipEars(projected, local)) {
+    // Every quad of a large quad mesh passes here: the scratch is kept, not allocated each time.
+    thread_local std::vector<glm::dvec2> projected;
+    thread_local std::vector<glm::uvec3> local;
+    local.clear();
+    if (projectOntoPolygonPlane(polygon, positions, projected) && !isConvexPolygon(projected) && clipEars(projected, local)) {
       for (const glm::uvec3& t : local) triangles.emplace_back(polygon[t.x], polygon[t.y], polygon[t.z]);
       return;
     }
