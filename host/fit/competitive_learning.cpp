@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/stopwatch.h"
 #include "fit/fit_kernels.h"
 #include "geometry/ring_neighbourhood.h"
 
@@ -157,12 +158,12 @@ PassStatistics runLearningPass(const LearningContext& context, LearningState& st
     ++stats.batches;
     t += size;
     if (stats.batches % 64 == 0) {
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const double seconds = secondsSince(started);
       progress.step("learning", double(t) / double(total), double(t) / std::max(seconds, 1e-9), "selections");
     }
   }
   stats.anchored = std::size_t(std::count(state.anchored.begin(), state.anchored.end(), std::uint8_t(1)));
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  stats.seconds = secondsSince(started);
   return stats;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "fit/star_mover.h"
 #include "geometry/surface_sampling.h"
@@ -310,7 +311,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     markFar(touched);
   }
   result.uncoveredAfter = countUncovered();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.seconds = secondsSince(started);
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "geometry/triangle_geometry.h"
 
@@ -107,7 +108,7 @@ SnapResult snapOntoData(std::vector<glm::vec3>& positions, std::span<const glm::
     }
   }
   for (std::uint8_t m : moved) result.moved += m;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.seconds = secondsSince(started);
   return result;
 }
 

@@ -4,9 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <utility>
 
+#include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "fit/fold_free_finish.h"
 #include "fit/local_refinement.h"
@@ -17,8 +17,6 @@ namespace sdm {
 namespace {
 
 using glm::dvec3;
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 LiftedRelaxOptions relaxOptions(const FinishOptions& options) {
   LiftedRelaxOptions relax;

@@ -3,13 +3,13 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <future>
 #include <optional>
 
 #include "core/errors.h"
+#include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "fit/competitive_learning.h"
 #include "fit/curvature.h"
@@ -23,8 +23,6 @@
 namespace sdm {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 const char* methodName(FitMethod m) {
   switch (m) {

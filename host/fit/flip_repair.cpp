@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/stopwatch.h"
 #include "fit/star_mover.h"
 #include "geometry/self_intersection.h"
 #include "geometry/triangle_scene.h"
@@ -120,7 +121,7 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
   for (const auto& [f, g] : crossing) result.remaining.push_back(f), result.remaining.push_back(g);
   std::sort(result.remaining.begin(), result.remaining.end());
   result.remaining.erase(std::unique(result.remaining.begin(), result.remaining.end()), result.remaining.end());
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.seconds = secondsSince(started);
   return result;
 }
 

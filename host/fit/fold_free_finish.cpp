@@ -2,16 +2,14 @@
 
 #include <tbb/parallel_for.h>
 
-#include <chrono>
 #include <utility>
 
+#include "core/stopwatch.h"
 #include "param/spherical_atlas.h"
 
 namespace sdm {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 FinishParameters parametersOf(const FinishOptions& o) {
   return {o.sweeps, o.pullSweeps, o.lambda, o.sphereEta, o.flipRepairRounds, o.coverageRepairRounds, o.refinePasses, o.retries};

@@ -5,12 +5,12 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <utility>
 
+#include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "param/progressive_embedding.h"
 #include "param/sphere_embedding.h"
@@ -20,8 +20,6 @@ namespace sdm {
 namespace {
 
 using glm::dvec3;
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 glm::vec3 areaCentroid(std::span<const glm::vec3> p, std::span<const glm::uvec3> triangles) {
   glm::dvec3 sum(0.0);

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/stopwatch.h"
 #include "geometry/triangle_geometry.h"
 
 namespace sdm {
@@ -263,7 +264,7 @@ class Untangler {
     result.minDetAfter = totals.minDet;
     result.energy = totals.energy;
     result.epsilon = e.eps;
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    result.seconds = secondsSince(started);
     return result;
   }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/stopwatch.h"
 #include "param/ring_optimizer.h"
 #include "param/sphere_embedding.h"
 #include "param/vertex_colouring.h"
@@ -191,7 +192,7 @@ LiftedRelaxResult relaxLifted(const SphericalAtlas& atlas, const MeshTopology& t
     progress.step("relaxing", double(result.sweeps) / options.sweeps);
   }
   result.invertedOnSphere = countInvertedOnSphere(mesh.sphere, triangles);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.seconds = secondsSince(started);
   return result;
 }
 

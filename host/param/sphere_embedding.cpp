@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/stopwatch.h"
 #include "param/progressive_embedding.h"
 #include "param/ring_optimizer.h"
 #include "param/vertex_colouring.h"
@@ -163,7 +164,7 @@ SphereMap embedOnSphere(std::span<const glm::vec3> positions, std::span<const gl
     relaxOnSphere(map.positions, triangles, topology, reference, options.lambda, options.finalSweeps, {});
   }
   map.invertedFaces = countInvertedOnSphere(map.positions, triangles);
-  map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  map.seconds = secondsSince(started);
   progress.done("sphere map");
   return map;
 }

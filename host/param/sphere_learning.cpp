@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/random.h"
+#include "core/stopwatch.h"
 #include "geometry/point_grid.h"
 #include "geometry/ring_neighbourhood.h"
 #include "param/progressive_embedding.h"
@@ -118,7 +119,7 @@ SphereLearningResult learnOnSphere(const MeshTopology& topology, std::span<const
     if (t % 4096 == 0) progress.step("learning on the sphere", u);
   }
   progress.done("learning on the sphere");
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  stats.seconds = secondsSince(started);
   return stats;
 }
 

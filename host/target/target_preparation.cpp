@@ -5,12 +5,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "core/errors.h"
 #include "core/random.h"
+#include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
@@ -28,9 +28,7 @@
 namespace sdm {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 bool isFinite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
