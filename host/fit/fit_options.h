@@ -49,7 +49,7 @@ struct FitOptions {
 
   // Learning (eqs. 9-12, 14, 21). Unset ones are resolved per mesh size.
   double epsStart = tuning::kEpsStart, epsEnd = tuning::kEpsEnd;
-  std::optional<double> sigmaStart;  // rings; default tuning::kSigmaStartRings * sqrt(Nv / 2562) (part B.3)
+  std::optional<double> sigmaStart;  // rings; default kSigmaStartRings * sqrt(Nv / kSigmaReferenceVertices) (part B.3)
   double sigmaEnd = tuning::kSigmaEnd;
   double alpha = tuning::kAlpha;
   std::optional<double> eta0;        // selections per pass = eta0 * (number of control points)
