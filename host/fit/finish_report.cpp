@@ -13,7 +13,10 @@ nlohmann::json FinishReport::toJson() const {
                             {"lambda", targetMap.lambda},
                             {"seconds", targetMap.seconds},
                             {"alongside_learning", targetMapAlongsideLearning}};
-  j["template_sphere_map"] = {{"method", mapMethod(templateMap.radial)}, {"lambda", templateMap.lambda}, {"seconds", templateMap.seconds}};
+  j["template_sphere_map"] = {{"method", mapMethod(templateMap.radial)},
+                              {"lambda", templateMap.lambda},
+                              {"seconds", templateMap.seconds},
+                              {"shared_by_the_batch", templateMapShared}};
 
   const FinishAttempt& a = chosen;
   const SphereLearningResult& learning = a.start.learning;

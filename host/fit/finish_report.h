@@ -36,6 +36,7 @@ struct FinishReport {
   SphereMapStage targetMap;
   bool targetMapAlongsideLearning = false;
   SphereMapStage templateMap;
+  bool templateMapShared = false;  // computed once for a batch of fits, before this one
   FinishAttempt chosen;                      // the attempt with the fewest bad faces
   std::vector<std::size_t> badFacesPerAttempt;
   std::size_t featuresForced = 0;            // features put on their points although a face turned over

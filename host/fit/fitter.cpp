@@ -297,6 +297,8 @@ void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
   finishOptions.retries = options.finishRetries;
   const TargetSphereMap map = targetMap.get();
   finishOptions.targetMap = &map;
+  if (run.problem.templateMap && run.problem.templateMap->lambda == finishOptions.lambda)
+    finishOptions.templateMap = run.problem.templateMap.get();
   finishOptions.sphereSigma = std::min(run.params.sigmaStart, tuning::kSphereLearningMaxSigma);
   const std::size_t controlCount = run.target.controlPoints().size();
   const std::vector<double> controlWeights(run.weights.begin(), run.weights.begin() + std::ptrdiff_t(controlCount));

@@ -3,6 +3,7 @@
 // minimization, or sdm's fold-free finish, with a JSON report of what was done and how long it took.
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "fit/finish_report.h"
 #include "fit/fit_backend.h"
 #include "fit/fit_options.h"
+#include "fit/sphere_maps.h"
 #include "surface/target_surface.h"
 
 namespace sdm {
@@ -29,6 +31,9 @@ struct FitProblem {
   const TargetSurface* target = nullptr;
   bool targetIsSphere = false;  // a sphere primitive: every turn of a sphere map fits it as well
   std::vector<ResolvedFeature> features;
+  /// The template's sphere map for the finish's area weight, computed once for a batch of fits;
+  /// null: the finish computes it.
+  std::shared_ptr<const TemplateSphereMap> templateMap;
 };
 
 struct FitOutcome {

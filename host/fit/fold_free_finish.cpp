@@ -55,8 +55,12 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
 
   // 2. The learning's correspondences on the target's sphere.
   const Correspondences correspondences = learnedCorrespondences(problem, learned);
-  const TemplateSphereMap own = templateSphereMap(rest, triangles, options.lambda, progress);
+  // A batch computes the template's map once for all its fits (it depends on the template only).
+  const TemplateSphereMap computedOwn =
+      options.templateMap ? TemplateSphereMap{} : templateSphereMap(rest, triangles, options.lambda, progress);
+  const TemplateSphereMap& own = options.templateMap ? *options.templateMap : computedOwn;
   report.templateMap = {own.radial, own.lambda, own.seconds};
+  report.templateMapShared = options.templateMap != nullptr;
 
   // 3. The turn of the template's map that best matches the correspondences; feature vertices
   // dominate it, so that a consistent set of features is nearly met at once.

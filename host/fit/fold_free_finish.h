@@ -47,6 +47,7 @@ struct FinishOptions {
   int coverageRepairRounds = tuning::kCoverageRepairRounds;  // 0: no coverage repair
   std::span<const double> targetDensity;  // wanted vertex density per target vertex, or empty (uniform)
   const TargetSphereMap* targetMap = nullptr;  // computed by the finish when not given
+  const TemplateSphereMap* templateMap = nullptr;  // for `lambda`; computed by the finish when not given
   int retries = tuning::kFinishRetries;
 };
 

@@ -132,23 +132,39 @@ std::vector<glm::vec3> recomputeNormals(const Welding& welding, std::span<const 
   return normals;
 }
 
-PreparedFit prepareFit(const FitRequest& request) {
-  PreparedFit out;
-  // The template: a primitive, or a fit-able mesh file.
-  PrimitiveSpec templateSpec;
-  out.templateIsPrimitive = isPrimitiveInput(request.templateInput);
-  if (out.templateIsPrimitive) {
-    templateSpec = parsePrimitiveSpec(request.templateInput);
-    out.templateMesh = makePrimitive(templateSpec);
-    out.inputs["template"] = {{"primitive", specJson(templateSpec)}};
+PreparedTemplate prepareTemplate(const std::string& input) {
+  PreparedTemplate out;
+  out.input = input;
+  out.isPrimitive = isPrimitiveInput(input);
+  if (out.isPrimitive) {
+    out.spec = parsePrimitiveSpec(input);
+    out.mesh = makePrimitive(out.spec);
+    out.inputs = {{"primitive", specJson(out.spec)}};
   } else {
-    out.templateMesh = readMesh(request.templateInput);
-    requireFittable(out.templateMesh, request.templateInput);
-    out.inputs["template"] = {{"file", request.templateInput}};
+    out.mesh = readMesh(input);
+    requireFittable(out.mesh, input);
+    out.inputs = {{"file", input}};
   }
-  out.inputs["template"]["vertices"] = out.templateMesh.vertexCount();
-  out.inputs["template"]["faces"] = out.templateMesh.faceCount();
-  out.welded = weld(out.templateMesh);
+  out.inputs["vertices"] = out.mesh.vertexCount();
+  out.inputs["faces"] = out.mesh.faceCount();
+  out.welded = weld(out.mesh);
+  return out;
+}
+
+void shareTemplateSphereMap(PreparedTemplate& prepared, double lambda) {
+  SilentProgress silent;
+  prepared.sphereMap = std::make_shared<const TemplateSphereMap>(
+      templateSphereMap(prepared.welded.positions, prepared.welded.triangles, lambda, silent));
+}
+
+PreparedFit prepareFit(const FitRequest& request) { return prepareFit(prepareTemplate(request.templateInput), request); }
+
+PreparedFit prepareFit(const PreparedTemplate& prepared, const FitRequest& request) {
+  PreparedFit out;
+  out.templateIsPrimitive = prepared.isPrimitive;
+  out.templateMesh = prepared.mesh;
+  out.welded = prepared.welded;
+  out.inputs["template"] = prepared.inputs;
 
   // The target: a primitive, or a file of any kind, prepared (target_preparation.h). Both are
   // taken into a working frame first when the file's scale needs one (the target's, or the
@@ -237,6 +253,7 @@ PreparedFit prepareFit(const FitRequest& request) {
   out.problem.triangles = out.welded.triangles;
   out.problem.target = out.target.get();
   out.problem.targetIsSphere = out.targetIsPrimitive && targetSpec.kind == "sphere";
+  if (!out.frame) out.problem.templateMap = prepared.sphereMap;
   for (const FeaturePair& f : features) {
     glm::vec3 point = out.frame && !f.targetVertex ? out.frame->apply(f.point) : f.point;
     if (f.targetVertex) {

@@ -13,6 +13,7 @@
 #include "fit/placement.h"
 #include "mesh/mesh.h"
 #include "mesh/weld.h"
+#include "primitives/primitives.h"
 #include "surface/data_support.h"
 #include "surface/target_surface.h"
 #include "target/target_preparation.h"
@@ -75,8 +76,30 @@ struct PreparedFit {
   std::optional<DataReference> dataReference() const;
 };
 
+/// What a fit needs of the template alone: read or generated, validated and welded. A batch of
+/// fits of one template prepares it once.
+struct PreparedTemplate {
+  std::string input;  // the file or primitive spec it came from
+  Mesh mesh;          // as read or generated
+  WeldedMesh welded;
+  bool isPrimitive = false;
+  PrimitiveSpec spec;        // when isPrimitive
+  nlohmann::json inputs;     // the report's "template" entry, before placement
+  /// Its sphere map for the finish's area weight (shareTemplateSphereMap), or null.
+  std::shared_ptr<const TemplateSphereMap> sphereMap;
+};
+
+/// Reads (or generates) and validates a template. Throws InputError when it cannot be fitted.
+PreparedTemplate prepareTemplate(const std::string& input);
+
+/// Computes the template's sphere map once, for every fit of it with this finish area weight
+/// (a fit whose inputs need a working frame computes its own: its rest shape is rescaled).
+void shareTemplateSphereMap(PreparedTemplate& prepared, double lambda);
+
 /// Reads, validates and places everything. Throws InputError (exit 2) before any work is done.
 PreparedFit prepareFit(const FitRequest& request);
+/// The same with the template prepared already (request.templateInput is not read).
+PreparedFit prepareFit(const PreparedTemplate& prepared, const FitRequest& request);
 
 /// For a prepared target whose proxy does not hold the data: moves the fit onto the data
 /// (data_snap.h). Returns what it did, for the report, or null when there is nothing to do.
