@@ -31,6 +31,10 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# sdm batch: item keys (xxHash) and CSV manifests (libcsv, which ships no CMake or pkg-config file).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
 find_package(Vulkan REQUIRED)
 # CGAL (header-only; gmp and mpfr) for target preparation: soup repair, hole filling, handle
 # cutting, alpha wrapping, point-cloud normals and Poisson reconstruction. Its config would

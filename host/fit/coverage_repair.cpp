@@ -282,6 +282,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
   // star's cost depends on nothing else).
   std::vector<std::uint8_t> unsettled(mesh.sphere.size(), 1);
   for (; result.rounds < options.rounds; ++result.rounds) {
+    if (options.progress) options.progress->step("coverage repair", double(result.rounds) / double(options.rounds));
     mover.useScene(&scene, 0.0f);
     // The vertices of far faces and their neighbours, ascending.
     std::vector<std::uint32_t> vertices;
@@ -311,6 +312,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     markFar(touched);
   }
   result.uncoveredAfter = countUncovered();
+  if (options.progress && result.rounds > 0) options.progress->done("coverage repair");
   result.seconds = secondsSince(started);
   return result;
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/progress.h"
 #include "core/tuning.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
@@ -23,6 +24,7 @@ struct CoverageRepairOptions {
   double reachFraction = tuning::kCoverageReachShare;          // samples farther than this are uncovered
   double faceReachFraction = tuning::kCoverageFaceReachShare;  // faces farther than this from the target count too
   std::uint64_t seed = 1;
+  ProgressSink* progress = nullptr;  // hears of each pass (and may stop the fit there by throwing)
 };
 
 struct CoverageRepairResult {

@@ -180,12 +180,13 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
   RepairStage out;
   auto repairFlipsOnce = [&](RepairMoves moves = RepairMoves::onSphere) {
     addFlipPass(out.flips, repairFlips(problem.atlas, problem.topology, problem.triangles, problem.target, pinned, mesh,
-                                       options.flipRepairRounds, moves));
+                                       options.flipRepairRounds, moves, &progress));
   };
   auto repairCoverageOnce = [&](std::span<const std::uint8_t> held) {
     CoverageRepairOptions coverageOptions;
     coverageOptions.rounds = options.coverageRepairRounds;
     coverageOptions.seed = options.seed;
+    coverageOptions.progress = &progress;
     const CoverageRepairResult pass =
         repairCoverage(problem.atlas, problem.topology, problem.triangles, problem.target, held, mesh, coverageOptions);
     addCoveragePass(out.coverage, pass);

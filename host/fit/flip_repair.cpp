@@ -56,7 +56,7 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v)
 
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
                              const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
-                             RepairMoves moves) {
+                             RepairMoves moves, ProgressSink* progress) {
   const auto started = std::chrono::steady_clock::now();
   FlipRepairResult result;
   StarMover mover(atlas, topology, triangles, target, mesh);
@@ -71,6 +71,7 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
   result.flippedBefore = flipped.size();
   result.intersectingBefore = crossing.size();
   for (; result.rounds < rounds && !(flipped.empty() && crossing.empty()); ++result.rounds) {
+    if (progress) progress->step("flip repair", double(result.rounds) / double(rounds));
     mover.useScene(&scene, 0.0f);
     // The vertices of flipped and intersecting faces and their neighbours, in ascending order
     // (deterministic).
@@ -121,6 +122,7 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
   for (const auto& [f, g] : crossing) result.remaining.push_back(f), result.remaining.push_back(g);
   std::sort(result.remaining.begin(), result.remaining.end());
   result.remaining.erase(std::unique(result.remaining.begin(), result.remaining.end()), result.remaining.end());
+  if (progress && result.rounds > 0) progress->done("flip repair");
   result.seconds = secondsSince(started);
   return result;
 }

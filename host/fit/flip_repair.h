@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "core/progress.h"
+
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"
@@ -32,9 +34,10 @@ struct FlipRepairResult {
 /// the sphere, so this is the last step, for faces the sphere's moves cannot mend.
 enum class RepairMoves { onSphere, onSurface };
 
-/// Up to `rounds` passes over the vertices of flipped and intersecting faces (vertices with `fixed` set stay).
+/// Up to `rounds` passes over the vertices of flipped and intersecting faces (vertices with `fixed`
+/// set stay). `progress`, when given, hears of each pass (and may stop the fit there by throwing).
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
                              const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
-                             RepairMoves moves = RepairMoves::onSphere);
+                             RepairMoves moves = RepairMoves::onSphere, ProgressSink* progress = nullptr);
 
 }  // namespace sdm

@@ -11,5 +11,11 @@ void addFitCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
+void addBatchCommand(CLI::App& app);
+
+/// Thrown by a command that ends with an exit code of its own (sdm batch: 3 when items failed).
+struct CommandExit {
+  int code;
+};
 
 }  // namespace sdm::cli

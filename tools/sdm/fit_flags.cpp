@@ -93,6 +93,40 @@ void applyFitFlags(const FitFlags& flags, FitRequest& request) {
   request.primitiveFraction = flags.primitiveFraction;
 }
 
+nlohmann::json fitSettingsJson(const FitFlags& flags) {
+  const FitOptions& f = flags.options;
+  const auto optional = [](const auto& value) { return value ? nlohmann::json(*value) : nlohmann::json(nullptr); };
+  return {{"method", flags.method},
+          {"density", flags.density},
+          {"placement", flags.placement},
+          {"primitive_scale", flags.primitiveFraction},
+          {"backend", flags.backend},
+          {"device", flags.device},
+          {"batch", f.batch},
+          {"beta", f.beta},
+          {"target_points", f.targetPoints},
+          {"eps_start", f.epsStart},
+          {"eps_end", f.epsEnd},
+          {"sigma_start", optional(f.sigmaStart)},
+          {"sigma_end", f.sigmaEnd},
+          {"alpha", f.alpha},
+          {"eta0", optional(f.eta0)},
+          {"eta1", optional(f.eta1)},
+          {"restart_factor", f.restartFactor},
+          {"zeta_edges", f.zetaEdges},
+          {"tau_spacings", f.tauSpacings},
+          {"w", f.w},
+          {"theta_e", f.thetaE},
+          {"energy_sweeps", f.energySweeps},
+          {"finish_sweeps", f.finishSweeps},
+          {"finish_pull_sweeps", f.finishPullSweeps},
+          {"finish_lambda", f.finishLambda},
+          {"finish_sphere_eta", f.finishSphereEta},
+          {"finish_coverage_rounds", f.finishCoverageRounds},
+          {"finish_refine_passes", f.finishRefinePasses},
+          {"finish_retries", f.finishRetries}};
+}
+
 int fitThreads(const FitFlags& flags) {
   const int threads = flags.options.threads > 0 ? flags.options.threads : int(std::thread::hardware_concurrency());
   return std::max(threads, 1);

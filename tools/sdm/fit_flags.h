@@ -2,6 +2,7 @@
 // The options `sdm fit` and `sdm batch` share: everything that decides how a fit runs. Each
 // command adds its own inputs and outputs around them.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <string>
 
@@ -23,6 +24,10 @@ void addFitFlags(CLI::App* command, FitFlags& flags);
 /// The parsed choices (method, density, placement) in a request; throws InputError for an
 /// unknown one or a combination that does not exist (--density feature without --method sdm).
 void applyFitFlags(const FitFlags& flags, FitRequest& request);
+
+/// Every choice that moves a fit's result, the seed, threads and progress excepted (they do not
+/// move it, or an item sets its own): what a batch item's key hashes.
+nlohmann::json fitSettingsJson(const FitFlags& flags);
 
 /// The worker threads the options ask for (0: every core).
 int fitThreads(const FitFlags& flags);

@@ -1,17 +1,19 @@
 // sdm: fit a triangle mesh onto a target surface, keeping its connectivity.
 //
-// Exit codes: 0 success, 2 bad input or arguments, 1 internal error. Logs and errors go to stderr;
-// results (reports, tables) to stdout or to the files named by the options.
+// Exit codes: 0 success, 2 bad input or arguments, 1 internal error, 3 some items of `sdm batch`
+// failed. Logs and errors go to stderr; results (reports, tables) to stdout or to the files named
+// by the options.
 #include <iostream>
 
 #include "commands.h"
 #include "core/errors.h"
+#include "core/version.h"
 #include "io/atomic_file.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"sdm: Self-organizing Deformable Model - fit a mesh onto a target surface keeping its connectivity", "sdm"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("sdm 0.1.0"));
+  app.set_version_flag("--version", std::string("sdm ") + sdm::kSdmVersion);
   sdm::cli::addInfoCommand(app);
   sdm::cli::addConvertCommand(app);
   sdm::cli::addPrimitiveCommand(app);
@@ -19,6 +21,7 @@ int main(int argc, char** argv) {
   sdm::cli::addEvalCommand(app);
   sdm::cli::addRenderCommand(app);
   sdm::cli::addDevicesCommand(app);
+  sdm::cli::addBatchCommand(app);
   sdm::installInterruptCleanup();
   try {
     app.parse(argc, argv);
@@ -28,6 +31,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const sdm::cli::CommandExit& e) {
+    return e.code;
   } catch (const CLI::ParseError& e) {
     std::cerr << "sdm: " << e.what() << " (see sdm --help)\n";
     return 2;

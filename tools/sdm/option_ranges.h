@@ -52,6 +52,15 @@ inline constexpr NumberRange kFinishRefinePasses{0, 1000, true};
 /// Attempts of the whole finish again (default 2): each is a finish's time.
 inline constexpr NumberRange kFinishRetries{0, 100, true};
 
+// ---- sdm batch ----
+
+/// Fits at once (0: one per core); each holds one fit's memory, so more than the cores only costs.
+inline constexpr NumberRange kJobs{0, 1024, true};
+/// Seconds a fit may run before its item fails (0: no limit); a day at most.
+inline constexpr NumberRange kItemTimeout{0, 86400, false};
+/// Shards of one batch: a Slurm array or an Indexed Job of at most this many tasks.
+inline constexpr NumberRange kShardCount{1, 1000000, true};
+
 // ---- sdm eval ----
 
 /// Random samples per surface besides the vertices: 12 bytes each and a closest-point query.
