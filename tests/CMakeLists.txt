@@ -54,6 +54,7 @@ sdm_test_module(sdm_fit_tests fit sdm_pipeline sdm_fit sdm_eval sdm_io sdm_primi
 sdm_test_module(sdm_eval_tests eval sdm_eval sdm_io sdm_primitives)
 sdm_test_module(sdm_render_tests render sdm_render sdm_eval sdm_pipeline sdm_io sdm_primitives)
 sdm_test_module(sdm_shaders_tests shaders sdm_vulkan sdm_fit sdm_io sdm_primitives sdm_mesh)
+sdm_test_module(sdm_batch_tests batch sdm_batch sdm_io sdm_primitives nlohmann_json::nlohmann_json)
 sdm_test_module(sdm_vulkan_tests vulkan sdm_vulkan sdm_pipeline sdm_fit sdm_eval sdm_io sdm_primitives nlohmann_json::nlohmann_json)
 # The option ranges' check belongs to the command-line program; its test compiles it in.
 target_sources(sdm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/sdm/number_range.cpp)
