@@ -61,3 +61,12 @@ target_include_directories(sdm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/sdm
 target_link_libraries(sdm_cli_tests PRIVATE CLI11::CLI11)
 # The progress sinks belong to the command-line program; their test compiles them in.
 target_sources(sdm_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/sdm/progress_sinks.cpp)
+
+# sdm batch sharded over a real Slurm array job on a private single-node cluster that the test
+# starts and stops itself (tests/cluster/slurm-single-node; Slurm and MUNGE from tools/setup).
+# Skipped (77) while sdm has no batch command. `ctest -L cluster` runs it alone.
+add_test(NAME "cluster/slurm array job"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array_test.sh $<TARGET_FILE:sdm>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster)
+set_tests_properties("cluster/slurm array job" PROPERTIES
+                     TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS} SKIP_RETURN_CODE 77 LABELS cluster)
