@@ -22,7 +22,7 @@ work=$scratch/work      # this run's targets, outputs and job logs
 node=$here/slurm-single-node
 tasks=4
 
-# Each step's deadline, well inside CTest's TIMEOUT: a hung step fails with a message and the
+# Each array job's deadline, well inside CTest's TIMEOUT: a hung job fails with a message and the
 # EXIT trap still stops the cluster (CTest's timeout kills outright, and no trap runs then).
 job_timeout=300
 
@@ -59,13 +59,41 @@ for f in "$cluster/run/slurmctld.pid" "$cluster/run/slurmd.pid" "$cluster/munge/
 done
 say "cluster up (pids ${started_pids[*]})"
 
+# Submits an array job of $tasks tasks (sbatch options after NAME), waits for it to end, and checks
+# that every task ran to completion with exit status 0 (each task's output: logs/NAME-<index>.out).
+# With no accounting, scontrol's job records are where the tasks' states and exit codes are; they
+# are kept for MinJobAge (300 s) after a task ends. Polling them also beats sbatch --wait, which
+# backs off to polling every 8 and then 32 s.
+tasks_said() { sed -E 's/.* ArrayTaskId=([^ ]+) .* JobState=([^ ]+) .* ExitCode=([^ ]+) .*/  task \1: \2, exit code \3/' <<<"$1" >&2; }
+run_array() {
+  local name=$1 id records deadline=$((SECONDS + job_timeout)); shift
+  id=$(sbatch --parsable --array=0-$((tasks - 1)) --chdir "$work" --output "$work/logs/$name-%a.out" "$@") ||
+    die "sbatch of the $name array job failed"
+  id=${id%%;*}
+  while :; do
+    records=$(scontrol show job -o "$id" 2>/dev/null) || records=""  # a busy controller: ask again
+    [ -n "$records" ] &&
+      ! grep -qE 'JobState=(PENDING|CONFIGURING|RUNNING|COMPLETING|SUSPENDED|REQUEUE|RESIZING|SIGNALING|STAGE_OUT)' <<<"$records" &&
+      break
+    [ $SECONDS -lt $deadline ] || { tasks_said "$records"; die "the $name array job $id did not end within $job_timeout s"; }
+    sleep 0.5
+  done
+  local i line
+  for i in $(seq 0 $((tasks - 1))); do
+    line=$(grep -E "ArrayJobId=$id ArrayTaskId=$i " <<<"$records" || true)
+    [[ $line == *" JobState=COMPLETED "* && $line == *" ExitCode=0:0 "* ]] || {
+      tasks_said "$records"
+      tail -n 20 "$work/logs/$name-$i.out" >&2 2>/dev/null || true
+      die "array task $i of the $name job $id did not complete with exit status 0"
+    }
+  done
+  [ "$(grep -c . <<<"$records")" -eq "$tasks" ] || { tasks_said "$records"; die "the $name job $id has other tasks"; }
+}
+
 # The stand-in: each array task writes its index and the task count, nothing else can go wrong.
 standin() {
   mkdir -p standin
-  timeout "$job_timeout" sbatch --wait --quiet --array=0-$((tasks - 1)) --chdir "$work" \
-    --output "$work/logs/standin-%a.out" \
-    --wrap 'echo "$SLURM_ARRAY_TASK_ID $SLURM_ARRAY_TASK_COUNT" >standin/task-$SLURM_ARRAY_TASK_ID' ||
-    die "the stand-in array job failed (sbatch --wait: $?); logs: $work/logs, $cluster/log"
+  run_array standin --wrap 'echo "$SLURM_ARRAY_TASK_ID $SLURM_ARRAY_TASK_COUNT" >standin/task-$SLURM_ARRAY_TASK_ID'
   local i
   for i in $(seq 0 $((tasks - 1))); do
     [ "$(cat "standin/task-$i" 2>/dev/null)" = "$i $tasks" ] ||
@@ -105,11 +133,8 @@ sdm_batch_on_slurm() {
   "$sdm" batch sphere:L2 --manifest manifest.csv -o local --jobs 1 --seed 1 --progress none
   say "local run: $(ls local/*.glb | wc -l) fits"
 
-  timeout "$job_timeout" sbatch --wait --quiet --array=0-$((tasks - 1)) --chdir "$work" \
-    --output "$work/logs/sdm-batch-%a.out" \
-    --export="ALL,SDM=$sdm,TEMPLATE=sphere:L2,MANIFEST=$work/manifest.csv,OUT=$work/cluster" \
-    "$root/docs/cluster/sdm-batch.sbatch" --seed 1 --progress none ||
-    die "the sdm batch array job failed (sbatch --wait: $?); logs: $work/logs, $cluster/log"
+  run_array sdm-batch --export="ALL,SDM=$sdm,TEMPLATE=sphere:L2,MANIFEST=$work/manifest.csv,OUT=$work/cluster" \
+    "$root/docs/cluster/sdm-batch.sbatch" --seed 1 --progress none
   local i
   for i in $(seq 0 $((tasks - 1))); do
     [ -f "cluster/summary.shard-$i-of-$tasks.json" ] || die "array task $i left no cluster/summary.shard-$i-of-$tasks.json"
