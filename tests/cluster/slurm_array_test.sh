@@ -159,10 +159,26 @@ standin
 # Stop here, not in the trap, to check that nothing of the cluster is left.
 trap - EXIT
 "$node" stop "$cluster" || die "stopping the cluster failed"
+running() {  # process $1 exists and has not finished (a zombie only waits for init to reap it)
+  local state
+  state=$(awk '{ sub(/^.*\) /, ""); print $1 }' "/proc/$1/stat" 2>/dev/null || true)
+  [ -n "$state" ] && [ "$state" != Z ]
+}
 for pid in "${started_pids[@]}"; do
-  state=$(awk '{ sub(/^.*\) /, ""); print $1 }' "/proc/$pid/stat" 2>/dev/null || true)
-  [ -z "$state" ] || [ "$state" = Z ] || die "process $pid ($(cat "/proc/$pid/comm" 2>/dev/null)) is still running"
+  ! running "$pid" || die "process $pid ($(cat "/proc/$pid/comm" 2>/dev/null)) is still running"
 done
+# Nor any other daemon of this cluster (slurmscriptd, a slurmstepd): the ones started by
+# slurm-single-node carry its SLURM_CONF in their environment or its directory in their arguments.
+left=""
+for proc in /proc/[0-9]*; do
+  read -r comm 2>/dev/null <"$proc/comm" || continue
+  case $comm in slurmctld | slurmd | slurmstepd | slurmscriptd | munged) ;; *) continue ;; esac
+  running "${proc#/proc/}" || continue
+  { tr '\0' '\n' <"$proc/environ" | grep -qxF "SLURM_CONF=$SLURM_CONF" ||
+    tr '\0' ' ' <"$proc/cmdline" | grep -qF "$cluster/"; } 2>/dev/null || continue
+  left+=" ${proc#/proc/} ($comm)"
+done
+[ -z "$left" ] || die "processes of the cluster are left:$left"
 # No socket left listening on the cluster's ports (state 0A: LISTEN) and no MUNGE socket.
 for port in $(sed -n 's/^\(SlurmctldPort\|SlurmdPort\)=//p' "$SLURM_CONF"); do
   awk -v p="$(printf ':%04X' "$port")" 'NR > 1 && substr($2, length($2) - 4) == p && $4 == "0A" { exit 1 }' \
