@@ -65,9 +65,9 @@ target_sources(sdm_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/sdm/progress
 
 # sdm batch sharded over a real Slurm array job on a private single-node cluster that the test
 # starts and stops itself (tests/cluster/slurm-single-node; Slurm and MUNGE from tools/setup).
-# Skipped (77) while sdm has no batch command. `ctest -L cluster` runs it alone.
+# `ctest -L cluster` runs it alone.
 add_test(NAME "cluster/slurm array job"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array_test.sh $<TARGET_FILE:sdm>
                  ${CMAKE_CURRENT_BINARY_DIR}/cluster)
 set_tests_properties("cluster/slurm array job" PROPERTIES
-                     TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS} SKIP_RETURN_CODE 77 LABELS cluster)
+                     TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS} LABELS cluster)

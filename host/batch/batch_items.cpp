@@ -53,14 +53,14 @@ struct Row {
 BatchItem itemOf(const Row& row, const fs::path& folder) {
   BatchItem item;
   for (const auto& [column, value] : row.fields) {
-    if (column == "target") item.target = resolvedPath(folder, value);
+    if (column == "target") item.target = resolvedPath(folder, value), item.listedTarget = value;
     else if (column == "name") item.name = value;
-    else if (column == "features") item.features = resolvedPath(folder, value);
+    else if (column == "features") item.features = resolvedPath(folder, value), item.listedFeatures = value;
     else if (column == "seed") { if (!value.empty()) item.seed = parseSeed(value, row.where); }
     else throw InputError(row.where + ": unknown column '" + column + "' (target, name, features, seed)");
   }
   if (item.target.empty()) throw InputError(row.where + ": no target");
-  if (item.name.empty()) item.name = nameOf(item.target);
+  if (item.name.empty()) item.name = nameOf(item.listedTarget);
   return item;
 }
 
@@ -158,7 +158,7 @@ std::vector<BatchItem> itemsFromTargets(std::span<const std::string> targets) {
   for (const std::string& target : targets) {
     BatchItem item;
     item.index = items.size();
-    item.target = target;
+    item.target = item.listedTarget = target;
     item.name = nameOf(target);
     items.push_back(std::move(item));
   }

@@ -20,6 +20,8 @@ struct BatchItem {
   std::string target;    // a path (as the fit opens it) or a primitive spec
   std::string features;  // a feature file, or empty
   std::optional<std::uint64_t> seed;  // else the batch's --seed
+  // As the list gives them, for the summary: the same whatever folder the manifest is read from.
+  std::string listedTarget, listedFeatures;
 };
 
 /// Throws InputError naming the manifest, the row and what is wrong (unknown column, missing

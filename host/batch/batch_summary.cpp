@@ -49,9 +49,9 @@ nlohmann::json batchSummary(const std::string& templateInput, std::span<const It
                             std::size_t totalItems) {
   nlohmann::json items = nlohmann::json::array();
   for (const ItemOutcome& o : outcomes) {
-    nlohmann::json item = {{"index", o.item.index}, {"name", o.item.name}, {"target", o.item.target},
+    nlohmann::json item = {{"index", o.item.index}, {"name", o.item.name}, {"target", o.item.listedTarget},
                            {"status", statusName(o.status)}, {"key", o.key}};
-    if (!o.item.features.empty()) item["features"] = o.item.features;
+    if (!o.item.listedFeatures.empty()) item["features"] = o.item.listedFeatures;
     if (o.item.seed) item["seed"] = *o.item.seed;
     if (o.status == ItemStatus::Ok) item["quality"] = o.quality;
     else item["error"] = o.error;

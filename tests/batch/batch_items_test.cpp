@@ -40,6 +40,7 @@ TEST_CASE("a CSV manifest gives items with paths relative to its folder, names, 
   const std::vector<BatchItem> items = readManifest((dir / "m.csv").string());
   REQUIRE(items.size() == 3);
   CHECK(items[0].target == (dir / "scans" / "a.off").string());
+  CHECK(items[0].listedTarget == "scans/a.off");  // what the summary shows
   CHECK(items[0].name == "a");
   CHECK(items[0].features == (dir / "f.json").string());
   CHECK(items[0].seed == 7u);

@@ -9,7 +9,6 @@
 # locally (sdm batch --jobs 1) and once as 4 shards of docs/cluster/sdm-batch.sbatch merged with
 # sdm batch --summarize. Every fitted mesh and the summary must match byte for byte. The cluster
 # is stopped whatever happens, and the test checks that none of its daemons is left.
-# Exits 77 (CTest: skipped) when sdm has no batch command yet.
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 SDM SCRATCH" >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
@@ -30,13 +29,6 @@ t0=$(date +%s.%N)
 elapsed() { awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
 say() { echo "slurm_array_test [$(elapsed) s]: $*"; }
 die() { echo "slurm_array_test: FAIL: $*" >&2; exit 1; }
-
-# TODO(sdm batch): this guard goes once `sdm batch` lands; until then there is nothing to shard.
-# Its exit status alone says nothing: CLI11 answers `sdm batch --help` with sdm's own help, and 0,
-# when there is no batch command, so the help must be batch's.
-if ! help=$("$sdm" batch --help 2>&1) || ! grep -q '^Usage: .*sdm batch' <<<"$help"; then
-  skip_reason="$sdm has no 'batch' command yet (sdm batch --help does not describe it)"
-fi
 
 rm -rf "$work"
 mkdir -p "$work/logs"
@@ -154,7 +146,7 @@ sdm_batch_on_slurm() {
 }
 
 standin
-[ -n "${skip_reason:-}" ] || sdm_batch_on_slurm
+sdm_batch_on_slurm
 
 # Stop here, not in the trap, to check that nothing of the cluster is left.
 trap - EXIT
@@ -186,8 +178,3 @@ for port in $(sed -n 's/^\(SlurmctldPort\|SlurmdPort\)=//p' "$SLURM_CONF"); do
 done
 [ ! -e "$cluster/munge/munge.socket" ] || die "the MUNGE socket is left"
 say "cluster stopped, nothing left running or listening"
-
-if [ -n "${skip_reason:-}" ]; then
-  echo "slurm_array_test: SKIP: $skip_reason; the cluster and its stand-in array job passed"
-  exit 77
-fi
