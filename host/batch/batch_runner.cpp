@@ -180,6 +180,7 @@ std::vector<ItemOutcome> runBatch(const PreparedTemplate& prepared, const FitReq
     if (settings.shard.holds(item.index)) {
       ItemOutcome outcome;
       outcome.item = item;
+      outcome.output = itemMeshPath(settings, item).filename().string();
       outcomes.push_back(std::move(outcome));
     }
   BatchCounts counts;

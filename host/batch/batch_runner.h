@@ -41,6 +41,7 @@ struct ItemOutcome {
   bool kept = false;   // finished by an earlier run with the same key
   std::string error;   // why it failed: the one-line message
   std::string key;
+  std::string output;      // the fitted mesh's file name in the output folder
   nlohmann::json quality;  // the summary's figures (batchQualityFigures)
   double seconds = 0.0;    // this item's wall time, from its report
 };

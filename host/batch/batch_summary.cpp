@@ -53,7 +53,7 @@ nlohmann::json batchSummary(const std::string& templateInput, std::span<const It
                            {"status", statusName(o.status)}, {"key", o.key}};
     if (!o.item.listedFeatures.empty()) item["features"] = o.item.listedFeatures;
     if (o.item.seed) item["seed"] = *o.item.seed;
-    if (o.status == ItemStatus::Ok) item["quality"] = o.quality;
+    if (o.status == ItemStatus::Ok) item["quality"] = o.quality, item["output"] = o.output;
     else item["error"] = o.error;
     items.push_back(std::move(item));
   }

@@ -1,7 +1,8 @@
 #pragma once
-// A batch's summary: summary.json (every item's status and quality figures; only what the inputs
-// and seeds fix, so that the same items give the same bytes however they were run or sharded) and
-// summary.txt (the same as a table, with each item's time from its report).
+// A batch's summary: summary.json (every item's status with its output file, relative to the
+// folder, and quality figures, or its error: only what the inputs and seeds fix, so that the same
+// items give the same bytes however they were run or sharded) and summary.txt (the same as a
+// table, with each item's time from its report).
 //
 // A shard writes summary.shard-I-of-N.json; `sdm batch --summarize DIR` merges the shards of a
 // folder into summary.json and summary.txt once every shard has written its own.

@@ -77,6 +77,7 @@ TEST_CASE("sdm batch fits every item as sdm fit does, whatever --jobs, and recor
   CHECK(summary["counts"]["ok"] == 3);
   CHECK(summary["counts"]["failed"] == 1);
   REQUIRE(summary["items"].size() == 4);
+  CHECK(summary["items"][1]["output"] == "box.glb");  // relative to the folder: sdm average reads it
   CHECK(summary["items"][3]["status"] == "failed");
   CHECK_THAT(summary["items"][3]["error"].get<std::string>(), Catch::Contains("nan.off") && Catch::Contains("nothing to fit"));
   CHECK(!fs::exists(dir / "two" / "broken.glb"));

@@ -58,6 +58,21 @@ TEST_CASE("README's option ranges are the ones sdm checks", "[cli][options][docs
   Ranges checked;
   for (const char* command : {"fit", "eval", "render", "primitive", "convert", "info", "devices"})
     for (const auto& [key, range] : helpRanges(command, printedDefaults)) checked[key] = range;
+  // sdm batch takes fit's options with fit's ranges and defaults (README says so once); its own
+  // options have rows of their own.
+  std::map<Option, std::string> batchDefaults;
+  for (const auto& [key, range] : helpRanges("batch", batchDefaults)) {
+    const Option asFit{"fit", key.second};
+    if (checked.count(asFit)) {
+      INFO("sdm batch --help: " << key.second);
+      CHECK(checked.at(asFit) == range);
+      CHECK(batchDefaults.count(key) == printedDefaults.count(asFit));
+      if (batchDefaults.count(key) && printedDefaults.count(asFit)) CHECK(batchDefaults.at(key) == printedDefaults.at(asFit));
+      continue;
+    }
+    checked[key] = range;
+    if (batchDefaults.count(key)) printedDefaults[key] = batchDefaults.at(key);
+  }
   // A default the code prints (from the one place it is defined) is the README's.
   CHECK(printedDefaults.size() >= 4);
   for (const auto& [key, value] : printedDefaults) {
