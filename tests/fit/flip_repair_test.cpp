@@ -2,10 +2,16 @@
 // CGAL's cow) the lift leaves flipped and crossing faces; the repair must remove most of them,
 // never add a degenerate face, and report what `sdm eval` then measures.
 #include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
 
 #include <algorithm>
 
 #include "fit/fit_support.h"
+#include "fit/flip_repair.h"
+#include "geometry/self_intersection.h"
+#include "geometry/triangle_scene.h"
+#include "param/lifted_relaxation.h"
+#include "surface/face_orientation.h"
 #include "io/mesh_io.h"
 #include "primitives/primitives.h"
 #include "support/test_support.h"
@@ -50,24 +56,44 @@ TEST_CASE("the repair after the lift removes flipped and self-intersecting faces
   CHECK(run.prepared.problem.triangles == run.prepared.welded.triangles);
 }
 
-TEST_CASE("the last repair, on the target, adds no flipped or crossing face", "[fit][repair]") {
-  // Sphere level 4 onto CGAL's cow, seed 4, one attempt: faces at the tail, where the cow crosses
-  // itself, stay bad after the moves on the sphere, and the repair on the target moves vertices
-  // off their sphere places there.
-  FitOptions options;
-  options.seed = 4;
-  options.finishRetries = 0;
-  const test::FitRun run = test::runFitJob("sphere:L4", test::cgalMesh("cow").string(), options);
-  REQUIRE(run.outcome.finish);
-  INFO(run.outcome.report["finish"].dump());
-  REQUIRE(run.outcome.finish->chosen.repairs.surface);
-  const SurfaceRepairStage& surface = *run.outcome.finish->chosen.repairs.surface;
-  CHECK(surface.moves > 0);
-  CHECK(surface.flippedAfter <= surface.flippedBefore);
-  CHECK(surface.intersectingAfter <= surface.intersectingBefore);
-  CHECK(run.quality.flippedFaces + run.quality.degenerateFaces == surface.flippedAfter);
-  CHECK(run.quality.selfIntersectingPairs == surface.intersectingAfter);
-  for (const glm::vec3& p : run.outcome.positions) CHECK(run.prepared.target->closest(p).distance <= 1e-5f * run.quality.targetDiagonal);
+TEST_CASE("the last repair, on the target, mends a fold and adds no flipped or crossing face", "[fit][repair]") {
+  // Target: an ellipsoid, mapped to the sphere radially; template: a level-3 icosphere lifted onto
+  // it, with one vertex pushed past its neighbour so that the faces around it fold over.
+  const Mesh ellipsoid = makePrimitive(parsePrimitiveSpec("ellipsoid"));
+  std::vector<glm::dvec3> targetSphere;
+  for (const glm::vec3& p : ellipsoid.positions) targetSphere.push_back(glm::normalize(glm::dvec3(p)));
+  const SphericalAtlas atlas(ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, targetSphere);
+  const TargetSurface target(ellipsoid.positions, ellipsoid.triangles, nullptr, 0, 1);
+  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
+  const MeshTopology topology(sphere.positions.size(), sphere.triangles);
+  LiftedMesh mesh;
+  for (const glm::vec3& p : sphere.positions) mesh.sphere.push_back(glm::normalize(glm::dvec3(p)));
+  const std::uint32_t pushed = 0, past = topology.ring(pushed)[0];
+  mesh.sphere[pushed] = glm::normalize(mesh.sphere[past] + 0.7 * (mesh.sphere[past] - mesh.sphere[pushed]));
+  for (const glm::dvec3& y : mesh.sphere) mesh.at.push_back(atlas.locateAnywhere(y));
+  liftAll(atlas, mesh);
+  const auto surfacePositions = [&] {
+    std::vector<glm::vec3> out;
+    for (const glm::dvec3& z : mesh.surface) out.emplace_back(z);
+    return out;
+  };
+  REQUIRE(!classifyFaceOrientation(surfacePositions(), sphere.triangles, target).flipped.empty());
+
+  const FlipRepairResult repair =
+      repairFlips(atlas, topology, sphere.triangles, target, {}, mesh, tuning::kFlipRepairRounds, RepairMoves::onSurface);
+  INFO("flipped " << repair.flippedBefore << " -> " << repair.flippedAfter << ", crossing " << repair.intersectingBefore
+                  << " -> " << repair.intersectingAfter << ", moves " << repair.moves);
+  CHECK(repair.flippedBefore > 0);
+  CHECK(repair.moves > 0);
+  CHECK(repair.flippedAfter == 0);
+  CHECK(repair.intersectingAfter == 0);
+  // What it reports is what an independent count of the result finds, and it stays on the target.
+  const std::vector<glm::vec3> after = surfacePositions();
+  const FaceOrientation orientation = classifyFaceOrientation(after, sphere.triangles, target);
+  CHECK(orientation.flipped.empty());
+  CHECK(orientation.degenerate.empty());
+  CHECK(findSelfIntersections(TriangleScene(after, sphere.triangles)).empty());
+  for (const glm::vec3& p : after) CHECK(target.closest(p).distance <= 1e-5f * target.diagonal());
 }
 
 TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and the best attempt is kept", "[fit][repair]") {
