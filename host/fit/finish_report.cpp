@@ -46,6 +46,16 @@ nlohmann::json FinishReport::toJson() const {
                            {"moves", r.surface->moves},                  {"seconds", r.surface->seconds}};
 
   j["attempts"] = {{"bad_faces", badFacesPerAttempt}, {"retries", parameters.retries}};
+  // Said in words where the template's vertices could not be placed fold-free on this target: the
+  // attempt kept has the fewest bad faces of all, the first included.
+  const std::size_t left = a.repairs.badFaces();
+  j["fold_free"] = left == 0;
+  if (left > 0)
+    j["not_fold_free"] = std::to_string(left) + " faces are left flipped or crossing after " +
+                         std::to_string(badFacesPerAttempt.size()) +
+                         " attempts (the fewest of any attempt): the template's vertices could not be placed fold-free "
+                         "there (a target that crosses itself, or parts too thin for the template's faces; "
+                         "quality.flipped_face_list and quality.self_intersecting_pair_list say where)";
   j["features_forced"] = featuresForced;
   j["parameters"] = {{"sweeps", parameters.sweeps},
                      {"pull_sweeps", parameters.pullSweeps},

@@ -117,6 +117,10 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   // The best attempt is the one kept: the result has its count (as the flip repair counts it).
   const std::size_t best = *std::min_element(bad.begin(), bad.end());
   CHECK(run.quality.flippedFaces + run.quality.degenerateFaces + run.quality.selfIntersectingPairs == best);
+  // The report says so in words.
+  CHECK(run.outcome.report["finish"]["fold_free"] == false);
+  CHECK_THAT(run.outcome.report["finish"]["not_fold_free"].get<std::string>(),
+             Catch::Contains(std::to_string(best) + " faces are left") && Catch::Contains(std::to_string(bad.size()) + " attempts"));
   // Without retries: the first attempt only, with the first count.
   options.finishRetries = 0;
   const test::FitRun once = test::runFitJob("sphere:L2", target, options);

@@ -71,6 +71,8 @@ void addFitCommand(CLI::App& app) {
     const QualityReport quality = measureFit(prepared, fit, request.options.seed);
     times.qualitySeconds = secondsSince(measuring);
     std::fprintf(stderr, "sdm fit: %s\n", fitResultLine(o->output, fit, quality, times.fitSeconds).c_str());
+    const nlohmann::json& finish = fit.outcome.report.contains("finish") ? fit.outcome.report["finish"] : nlohmann::json();
+    if (finish.contains("not_fold_free")) std::fprintf(stderr, "sdm fit: %s\n", finish["not_fold_free"].get<std::string>().c_str());
     if (!o->report.empty()) {
       AtomicOutputFile file(o->report);
       file.stream() << fitReport(prepared, fit, quality, times, o->output, backendDescription).dump(2) << "\n";
