@@ -119,6 +119,9 @@ RelaxStage relaxOnTarget(const FinishProblem& problem, const Correspondences& co
   const FinishOptions& options = problem.options;
   RelaxStage out;
   LiftedRelaxOptions relax = relaxOptions(options);
+  // No sweeps (onto a sphere): the template's own map is the relaxed start already; the
+  // reference shapes are still what the repairs keep.
+  if (options.sweeps == 0) reference = referenceAt(problem, mesh);
   // In rounds, so that the reference sizes follow the faces as they move over the target.
   for (int done = 0; done < options.sweeps; done += tuning::kRelaxRoundSweeps) {
     reference = referenceAt(problem, mesh);

@@ -277,6 +277,12 @@ void minimizeEnergy(FitRun& run) {
   run.report["energy"] = {{"sweeps", sweeps}};
 }
 
+// Onto a sphere primitive with no features and no curvature density: every turn of a sphere map
+// fits it as well as another, and nothing pulls vertices off the template's own map.
+bool ontoPlainSphere(const FitRun& run) {
+  return run.problem.targetIsSphere && run.problem.features.empty() && run.density != DensityMode::Curvature;
+}
+
 // sdm's finish on a mesh target: the fold-free finish through the sphere maps.
 void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
   const auto started = Clock::now();
@@ -284,6 +290,10 @@ void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
   std::vector<FinishFeature> finishFeatures;
   for (const ResolvedFeature& f : run.problem.features) finishFeatures.push_back({f.vertex, f.point});
   FinishOptions finishOptions;
+  // Onto a sphere the template's own sphere map, which minimizes the same distortion energy, is
+  // already what the relaxation would reach (its distortion figures do not move), unless features
+  // or a curvature density pull the vertices away.
+  if (ontoPlainSphere(run)) finishOptions.sweeps = 0;
   if (options.finishSweeps > 0) finishOptions.sweeps = options.finishSweeps;
   if (options.finishPullSweeps >= 0) finishOptions.pullSweeps = options.finishPullSweeps;
   finishOptions.lambda = options.finishLambda;
@@ -371,7 +381,7 @@ void runSdm(FitRun& run) {
   // turn fits a sphere as well as another: the placed template's own directions give it. With
   // features the learning places them, and with curvature density its correspondences steer the
   // finish's learning on the sphere, so those run it.
-  if (run.problem.targetIsSphere && run.problem.features.empty() && run.density != DensityMode::Curvature) {
+  if (ontoPlainSphere(run)) {
     run.phases["learning"] = 0.0;
     run.report["learning"] = {{"passes", nlohmann::json::array()}, {"restarts", 0},
                               {"skipped", "onto a sphere, the placed template gives the turn"}};

@@ -39,7 +39,7 @@ struct FinishOptions {
   double sphereSigma = tuning::kSphereLearningSigma;  // its starting neighbourhood width (rings)
   std::uint64_t seed = 1;
   std::span<const double> selectionWeights;  // per control point (uniform or eq. 19)
-  int sweeps = tuning::kRelaxSweeps;  // relaxation sweeps on the target
+  int sweeps = tuning::kRelaxSweeps;  // relaxation sweeps on the target (0: none, the start kept)
   int pullSweeps = 0;                 // the pull toward the learning's correspondences fades over these
   double lambda = tuning::kRelaxLambda;  // the relaxation's area weight
   int flipRepairRounds = tuning::kFlipRepairRounds;  // 0: no flip repair (and no refinement)

@@ -60,17 +60,26 @@ TEST_CASE("CGAL's blobby onto a sphere: every vertex on it, nothing flipped", "[
   for (const glm::vec3& p : run.outcome.positions) REQUIRE(std::fabs(glm::length(glm::dvec3(p) - centre) - radius) < 1e-5 * radius);
 }
 
-TEST_CASE("onto a sphere the learning does not run, and onto an ellipsoid it does", "[fit]") {
-  // Every turn of the template's sphere map fits a sphere alike; the placed template gives it.
+TEST_CASE("onto a sphere neither the learning nor the relaxation runs, and onto an ellipsoid both do", "[fit]") {
+  // Every turn of the template's sphere map fits a sphere alike; the placed template gives it, and
+  // the map itself is the relaxed shape.
   FitOptions options;
   const test::FitRun one = test::runFitJob(test::cgalMesh("blobby").string(), "sphere", options);
   CHECK(one.outcome.report["learning"]["passes"].empty());
   CHECK(one.outcome.report["learning"].contains("skipped"));
+  CHECK(one.outcome.report["finish"]["relax"]["sweeps"] == 0);
   CHECK(one.quality.flippedFaces == 0);
   CHECK(one.quality.selfIntersectingPairs == 0);
-  // Onto an ellipsoid the learning's correspondences choose the turn: it runs.
+  CHECK(one.quality.degenerateFaces == 0);
+  // Asked for, the sweeps run.
+  options.finishSweeps = 5;
+  const test::FitRun relaxed = test::runFitJob(test::cgalMesh("blobby").string(), "sphere", options);
+  CHECK(relaxed.outcome.report["finish"]["relax"]["sweeps"] == 5);
+  // Onto an ellipsoid the learning's correspondences choose the turn: it runs, and so does the relaxation.
+  options.finishSweeps = 0;
   const test::FitRun ellipsoid = test::runFitJob(test::cgalMesh("blobby").string(), "ellipsoid", options);
   CHECK_FALSE(ellipsoid.outcome.report["learning"]["passes"].empty());
+  CHECK(ellipsoid.outcome.report["finish"]["relax"]["sweeps"].get<int>() > 0);
 }
 
 TEST_CASE("the same seed gives the same fit, another seed another one", "[fit]") {
