@@ -165,7 +165,7 @@ void addBatchCommand(CLI::App& app) {
   command->add_option("--shard-index", o->shardIndex, "This process's shard (default: SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX)");
   command->add_option("--shard-count", o->shardCount, "Shards in all (default: SLURM_ARRAY_TASK_COUNT)")->check(within(ranges::kShardCount));
   command->add_option("--summarize", o->summarize, "Merge the shard summaries in DIR into DIR/summary.json and summary.txt");
-  addFitFlags(command, o->flags);
+  addFitFlags(command, o->flags, "Progress on stderr: auto (a line per finished item, with the time left), json (an object per item) or none");
   command->callback([o] {
     const int code = runBatchCommand(*o);
     if (code != 0) throw CommandExit{code};

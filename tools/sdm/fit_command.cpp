@@ -35,7 +35,7 @@ void addFitCommand(CLI::App& app) {
   command->add_option("-o,--output", o->output, "Fitted mesh (the template's content with new positions)")->required();
   command->add_option("--report", o->report, "Write a JSON report: inputs, parameters, times, quality");
   command->add_option("--features", o->request.featuresFile, "Feature constraints (JSON: template vertex -> target vertex or point)");
-  addFitFlags(command, o->flags);
+  addFitFlags(command, o->flags, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
   command->add_option("--write-target", o->writeTarget,
                       "Also write the surface the fit ran on: a primitive target as tessellated and placed, or a file "
                       "target's closed proxy");

@@ -32,7 +32,7 @@ PlacementMode parsePlacement(const std::string& text) {
 
 }  // namespace
 
-void addFitFlags(CLI::App* command, FitFlags& flags) {
+void addFitFlags(CLI::App* command, FitFlags& flags, const std::string& progressHelp) {
   FitOptions& f = flags.options;
   command->add_option("--seed", f.seed, "Random seed (same seed, same result on the same backend)")->check(within(ranges::kSeed));
   command->add_option("--method", flags.method, "sdm (default, fold-free), paper (as published) or som (plain Kohonen)");
@@ -79,7 +79,7 @@ void addFitFlags(CLI::App* command, FitFlags& flags) {
                       "(the best is kept; 0: none)")
       ->capture_default_str()
       ->check(within(ranges::kFinishRetries));
-  command->add_option("--progress", flags.progress, "Progress on stderr: auto (a line on a terminal, else nothing), json (JSON lines) or none");
+  command->add_option("--progress", flags.progress, progressHelp);
   command->add_flag("--verbose", f.verbose, "More log lines");
 }
 

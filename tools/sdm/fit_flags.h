@@ -18,8 +18,9 @@ struct FitFlags {
   std::string progress = "auto";
 };
 
-/// Registers the shared options on `command`, writing into `flags`.
-void addFitFlags(CLI::App* command, FitFlags& flags);
+/// Registers the shared options on `command`, writing into `flags`; `progressHelp` says what
+/// --progress shows for this command.
+void addFitFlags(CLI::App* command, FitFlags& flags, const std::string& progressHelp);
 
 /// The parsed choices (method, density, placement) in a request; throws InputError for an
 /// unknown one or a combination that does not exist (--density feature without --method sdm).
