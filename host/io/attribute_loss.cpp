@@ -35,6 +35,8 @@ std::vector<std::string> attributesLeftOut(const Mesh& mesh, MeshFormat format) 
   for (std::size_t k = 1; k < mesh.colors.size(); ++k) names.push_back("COLOR_" + std::to_string(k));
   if (format != MeshFormat::Ply)
     for (const ScalarAttribute& scalar : mesh.scalars) names.push_back(scalar.name);
+  if (!mesh.morphTargets.empty())
+    names.push_back("morph targets (" + std::to_string(mesh.morphTargets.size()) + ")");
   addGltfOnlyAttributes(mesh, names);
   return names;
 }

@@ -30,6 +30,12 @@ struct ScalarAttribute {
   std::vector<float> values;  // one per vertex
 };
 
+/// A glTF morph target: a displacement of every vertex (Blender imports it as a shape key).
+struct MorphTarget {
+  std::string name;
+  std::vector<glm::vec3> positionDisplacements;  // one per vertex
+};
+
 struct Mesh {
   std::vector<glm::vec3> positions;   // one per vertex, world space
   std::vector<glm::uvec3> triangles;  // counter-clockwise seen from outside
@@ -37,6 +43,8 @@ struct Mesh {
   std::vector<std::vector<glm::vec2>> texcoords;  // TEXCOORD_n sets, each one per vertex
   std::vector<std::vector<glm::vec4>> colors;     // COLOR_n sets (linear RGBA), each one per vertex
   std::vector<ScalarAttribute> scalars;           // written by formats that can carry them
+  std::vector<MorphTarget> morphTargets;          // written by glTF only (a mesh made in memory)
+  std::string extrasJson;  // the glTF mesh's "extras": a JSON object's text, or empty; glTF only
   std::shared_ptr<const SourceDocument> source;   // null for meshes made in memory
 
   std::size_t vertexCount() const { return positions.size(); }

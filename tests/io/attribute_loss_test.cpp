@@ -34,6 +34,17 @@ TEST_CASE("each format says which attributes it leaves out", "[io]") {
   CHECK(attributesLeftOutLine(makePrimitive(parsePrimitiveSpec("sphere:L1")), "out.obj", MeshFormat::Obj).empty());
 }
 
+TEST_CASE("morph targets are left out of every format but glTF, and said so", "[io]") {
+  Mesh mesh = makePrimitive(parsePrimitiveSpec("sphere:L1"));
+  mesh.morphTargets.push_back({"mode_1", std::vector<glm::vec3>(mesh.vertexCount(), glm::vec3(0.1f))});
+  mesh.morphTargets.push_back({"mode_2", std::vector<glm::vec3>(mesh.vertexCount(), glm::vec3(0.2f))});
+  CHECK(attributesLeftOut(mesh, MeshFormat::Glb).empty());
+  for (const MeshFormat format : {MeshFormat::Obj, MeshFormat::Ply, MeshFormat::Off})
+    CHECK(attributesLeftOut(mesh, format) == std::vector<std::string>{"morph targets (2)"});
+  CHECK(attributesLeftOutLine(mesh, "mean.obj", MeshFormat::Obj) ==
+        "mean.obj cannot carry morph targets (2): left out (.glb keeps them)");
+}
+
 TEST_CASE("what a format leaves out is really not in the file it writes", "[io]") {
   // The claim checked against the writers: a PLY keeps the scalar and the first sets, not the second.
   const auto dir = test::scratchDir("attribute-loss");

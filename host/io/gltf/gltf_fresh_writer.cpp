@@ -39,6 +39,10 @@ GltfOutput writeFreshGltf(const Mesh& mesh) {
     attributes[scalar->name] = builder.addFloatAccessor(scalar->values, 1, false);
 
   Json primitive = Json::object({{"attributes", std::move(attributes)}});
+  Json targets = Json::array();
+  for (const MorphTarget& target : mesh.morphTargets)
+    targets.push_back(Json::object({{"POSITION", builder.addFloatAccessor(flat(target.positionDisplacements), 3, true)}}));
+  if (!targets.empty()) primitive["targets"] = std::move(targets);
   if (mesh.triangles.empty()) {
     primitive["mode"] = 0;  // POINTS: glTF has no way to say "vertices, no faces" as triangles
   } else {
@@ -47,7 +51,17 @@ GltfOutput writeFreshGltf(const Mesh& mesh) {
     primitive["indices"] = builder.addIndexAccessor(indices, std::uint32_t(mesh.vertexCount()));
     primitive["mode"] = 4;
   }
-  document["meshes"] = Json::array({Json::object({{"primitives", Json::array({std::move(primitive)})}})});
+  Json gltfMesh = Json::object({{"primitives", Json::array({std::move(primitive)})}});
+  if (!mesh.morphTargets.empty()) gltfMesh["weights"] = std::vector<float>(mesh.morphTargets.size(), 0.0f);
+  Json extras = mesh.extrasJson.empty() ? Json::object() : Json::parse(mesh.extrasJson);
+  if (!mesh.morphTargets.empty()) {
+    // Blender (and three.js) name shape keys after the mesh's extras.targetNames.
+    Json names = Json::array();
+    for (const MorphTarget& target : mesh.morphTargets) names.push_back(target.name);
+    extras["targetNames"] = std::move(names);
+  }
+  if (!extras.empty()) gltfMesh["extras"] = std::move(extras);
+  document["meshes"] = Json::array({std::move(gltfMesh)});
   output.buffer = std::move(builder.bytes());
   return output;
 }

@@ -13,9 +13,12 @@ Mesh readGltf(const std::filesystem::path& path) {
 
 void writeGltf(const Mesh& mesh, std::ostream& out, bool binary) {
   // A mesh read from glTF goes back into its own document; one whose vertex or face count has
-  // changed since (or that never was glTF) is written as a plain single-primitive asset.
+  // changed since (or that never was glTF) is written as a plain single-primitive asset, and so
+  // is one with morph targets or extras of its own: the source's targets and node transforms
+  // describe the shape it was read as, not the new one.
   const auto* source = dynamic_cast<const GltfDocument*>(mesh.source.get());
-  gltf::GltfOutput output = source != nullptr && gltf::meshMatchesSource(*source, mesh)
+  const bool ownShapeData = !mesh.morphTargets.empty() || !mesh.extrasJson.empty();
+  gltf::GltfOutput output = source != nullptr && !ownShapeData && gltf::meshMatchesSource(*source, mesh)
                                 ? gltf::writeFromSource(*source, mesh)
                                 : gltf::writeFreshGltf(mesh);
   gltf::emitGltf(std::move(output), binary, out);

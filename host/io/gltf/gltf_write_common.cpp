@@ -38,6 +38,14 @@ void checkWritable(const Mesh& mesh) {
     requireLength(mesh.colors[s].size(), n, "COLOR_" + std::to_string(s));
   for (const auto& scalar : mesh.scalars)
     requireLength(scalar.values.size(), n, "scalar '" + scalar.name + "'");
+  for (const MorphTarget& target : mesh.morphTargets) {
+    requireLength(target.positionDisplacements.size(), n, "morph target '" + target.name + "'");
+    for (const glm::vec3& d : target.positionDisplacements)
+      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z))
+        throw InputError("cannot write glTF: morph target " + printable(target.name) + " has a non-finite displacement");
+  }
+  if (!mesh.extrasJson.empty() && !nlohmann::ordered_json::accept(mesh.extrasJson))
+    throw std::invalid_argument("writeGltf: the mesh's extras are not JSON");
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const glm::uvec3 tri = mesh.triangles[t];
     if (tri.x >= n || tri.y >= n || tri.z >= n)
