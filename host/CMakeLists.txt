@@ -25,6 +25,7 @@ sdm_host_module(sdm_target target sdm_mesh sdm_geometry CGAL::CGAL CGAL::Eigen3_
 sdm_host_module(sdm_surface surface sdm_geometry sdm_primitives TBB::tbb)
 sdm_host_module(sdm_fit fit sdm_surface sdm_param sdm_geometry sdm_mesh sdm_primitives sdm_io_input nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen)
 sdm_host_module(sdm_eval eval sdm_surface sdm_fit sdm_geometry sdm_mesh TBB::tbb nlohmann_json::nlohmann_json)
+sdm_host_module(sdm_shape shape Eigen3::Eigen)
 sdm_host_module(sdm_pipeline pipeline sdm_fit sdm_eval sdm_io sdm_primitives sdm_target nlohmann_json::nlohmann_json TBB::tbb)
 sdm_host_module(sdm_render render sdm_io sdm_engine sdm_shaders PkgConfig::STB)
 sdm_host_module(sdm_vulkan vulkan sdm_fit sdm_engine sdm_shaders TBB::tbb)

@@ -71,6 +71,20 @@ inline constexpr double kFeatureMaxDensity = 64.0;
 /// 7.5 degrees, fine enough to find the opening between its placed neighbours.
 inline constexpr int kEmbeddingDirections = 48;
 
+// ---- Averaging fits (shape/, `sdm average`) ----
+
+/// Generalized Procrustes stops when the mean moves less than this (RMS vertex move, share of
+/// the mean's RMS radius): float positions carry about 1e-7 of it, so 1e-7 is as still as the
+/// written mean can be.
+inline constexpr double kProcrustesTolerance = 1e-7;
+/// Generalized Procrustes iterations (count), a cap: each aligns every input once, and inputs
+/// that are one shape in several poses settle in two; 100 bounds a set that never settles.
+inline constexpr int kProcrustesMaxIterations = 100;
+/// A principal mode whose variance is below this share of the total is rounding noise of the
+/// Gram matrix (double's 1e-16 of its largest eigenvalue, times the inputs): it is written as
+/// a zero displacement with variance 0.
+inline constexpr double kMinModeVarianceShare = 1e-12;
+
 // ---- Reading polygons (io/polygon_list.h) ----
 
 /// Corners (count) up to which a polygon that is not convex is triangulated by ear clipping:
