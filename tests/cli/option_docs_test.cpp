@@ -56,7 +56,7 @@ TEST_CASE("README's option ranges are the ones sdm checks", "[cli][options][docs
   const Ranges documented = readmeRanges(documentedDefaults);
   REQUIRE(documented.size() > 20);
   Ranges checked;
-  for (const char* command : {"fit", "eval", "render", "primitive", "convert", "info", "devices"})
+  for (const char* command : {"fit", "eval", "average", "render", "primitive", "convert", "info", "devices"})
     for (const auto& [key, range] : helpRanges(command, printedDefaults)) checked[key] = range;
   // A default the code prints (from the one place it is defined) is the README's.
   CHECK(printedDefaults.size() >= 4);

@@ -78,7 +78,7 @@ TEST_CASE("sdm fit refuses every numeric option outside its range", "[cli][optio
                 out);
 }
 
-TEST_CASE("sdm eval, render and primitive refuse every numeric option outside its range", "[cli][options]") {
+TEST_CASE("sdm eval, average, render and primitive refuse every numeric option outside its range", "[cli][options]") {
   const auto dir = scratchDir("options-other");
   const auto sphere = dir / "sphere.off";
   REQUIRE(runSdm("primitive sphere:L1 -o " + shellQuote(sphere.string())).exitCode == 0);
@@ -107,6 +107,16 @@ TEST_CASE("sdm eval, render and primitive refuse every numeric option outside it
                     {"--error-max inf", "--error-max"},
                 },
                 png);
+  const auto mean = dir / "mean.glb";
+  checkRefusals("average " + shellQuote(sphere.string()) + " " + shellQuote(sphere.string()) + " -o " +
+                    shellQuote(mean.string()),
+                {
+                    {"--modes -1", "--modes"},
+                    {"--modes 10001", "--modes"},
+                    {"--modes 1.5", "--modes"},
+                    {"--modes nan", "--modes"},
+                },
+                mean);
   const auto mesh = dir / "primitive.off";
   const std::string o = " -o " + shellQuote(mesh.string());
   checkRefusals("primitive",

@@ -10,6 +10,7 @@ void addPrimitiveCommand(CLI::App& app);
 void addFitCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
+void addAverageCommand(CLI::App& app);
 void addDevicesCommand(CLI::App& app);
 
 }  // namespace sdm::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sdm::cli::addPrimitiveCommand(app);
   sdm::cli::addFitCommand(app);
   sdm::cli::addEvalCommand(app);
+  sdm::cli::addAverageCommand(app);
   sdm::cli::addRenderCommand(app);
   sdm::cli::addDevicesCommand(app);
   sdm::installInterruptCleanup();

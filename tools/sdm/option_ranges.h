@@ -59,6 +59,12 @@ inline constexpr NumberRange kSamples{0, 100000000, true};
 /// Covered means within this fraction of the target's diagonal.
 inline constexpr NumberRange kCoverage{0, 1, false};
 
+// ---- sdm average ----
+
+/// Principal modes written; the inputs cap it further at inputs - 1 (n centred shapes span at most
+/// n - 1 directions), checked once they are listed. Each mode is a morph target of 12 bytes a vertex.
+inline constexpr NumberRange kModes{0, 10000, true};
+
 // ---- sdm render ----
 
 /// Views: front, side, top, three-quarter, back, bottom.
