@@ -77,8 +77,9 @@ inline constexpr int kEmbeddingDirections = 48;
 /// the mean's RMS radius): float positions carry about 1e-7 of it, so 1e-7 is as still as the
 /// written mean can be.
 inline constexpr double kProcrustesTolerance = 1e-7;
-/// Generalized Procrustes iterations (count), a cap: each aligns every input once, and inputs
-/// that are one shape in several poses settle in two; 100 bounds a set that never settles.
+/// Generalized Procrustes iterations (count), a cap: each aligns every input once; one shape in
+/// several poses settles in one, 100 bent and moved spheres of 40,962 vertices in four (docs/average.md),
+/// and 100 bounds a set that never settles.
 inline constexpr int kProcrustesMaxIterations = 100;
 /// A principal mode whose variance is below this share of the total is rounding noise of the
 /// Gram matrix (double's 1e-16 of its largest eigenvalue, times the inputs): it is written as

@@ -48,7 +48,8 @@ double relativeChange(std::span<const glm::dvec3> before, std::span<const glm::d
 
 }  // namespace
 
-SimilarityTransform bestFit(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, Alignment alignment) {
+SimilarityTransform bestFit(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to,
+                            Alignment alignment) {
   SimilarityTransform t;
   if (alignment == Alignment::None || from.empty()) return t;
   const glm::dvec3 cFrom = centroid(from), cTo = centroid(to);
@@ -87,7 +88,8 @@ ProcrustesResult alignShapes(std::span<const std::span<const glm::vec3>> shapes,
     for (int iteration = 1; iteration <= tuning::kProcrustesMaxIterations; ++iteration) {
       std::vector<std::vector<glm::dvec3>> aligned;
       aligned.reserve(inputs.size());
-      for (const auto& shape : inputs) aligned.push_back(transformed(shape, bestFit(shape, reference, alignment)));
+      for (const auto& shape : inputs)
+        aligned.push_back(transformed(shape, bestFit(shape, reference, alignment)));
       std::vector<glm::dvec3> mean = meanOf(aligned);
       if (alignment == Alignment::Similarity) {
         const double size = rmsRadius(mean);

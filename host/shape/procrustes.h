@@ -21,10 +21,11 @@ struct SimilarityTransform {
 
 /// The transform that best maps `from` onto `to` in least squares, vertex for vertex (Kabsch;
 /// with Alignment::Similarity also the scale, Umeyama). Alignment::None gives the identity.
-SimilarityTransform bestFit(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, Alignment alignment);
+SimilarityTransform bestFit(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to,
+                            Alignment alignment);
 
 struct ProcrustesResult {
-  std::vector<SimilarityTransform> transforms;  // one per input: input -> aligned
+  std::vector<SimilarityTransform> transforms;   // one per input: input -> aligned
   std::vector<std::vector<glm::dvec3>> aligned;  // the inputs, aligned
   std::vector<glm::dvec3> mean;                  // the mean of `aligned`
   int iterations = 0;

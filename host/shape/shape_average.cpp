@@ -4,10 +4,12 @@
 
 namespace sdm {
 
-ShapeAverage averageShapes(std::span<const std::span<const glm::vec3>> shapes, const ShapeAverageOptions& options) {
+ShapeAverage averageShapes(std::span<const std::span<const glm::vec3>> shapes,
+                           const ShapeAverageOptions& options) {
   if (shapes.empty()) throw std::invalid_argument("averageShapes: no shapes");
   for (const auto& shape : shapes)
-    if (shape.size() != shapes.front().size()) throw std::invalid_argument("averageShapes: shapes of different sizes");
+    if (shape.size() != shapes.front().size())
+      throw std::invalid_argument("averageShapes: shapes of different sizes");
   if (options.modes > 0 && options.modes >= shapes.size())
     throw std::invalid_argument("averageShapes: more modes than shapes - 1");
 

@@ -17,7 +17,8 @@ struct ShapeAverageOptions {
 
 struct ShapeAverage {
   std::vector<glm::vec3> mean;
-  std::vector<SimilarityTransform> transforms;  // one per input: input -> aligned (identity without alignment)
+  std::vector<SimilarityTransform>
+      transforms;  // one per input: input -> aligned (identity without alignment)
   int alignmentIterations = 0;
   double alignmentChange = 0.0;  // the mean's last move, share of its RMS radius
   ShapeModes modes;
@@ -25,6 +26,7 @@ struct ShapeAverage {
 
 /// Throws std::invalid_argument for no shapes, shapes of different sizes, or more modes than
 /// shapes - 1 (the caller checks these first, naming files and options).
-ShapeAverage averageShapes(std::span<const std::span<const glm::vec3>> shapes, const ShapeAverageOptions& options);
+ShapeAverage averageShapes(std::span<const std::span<const glm::vec3>> shapes,
+                           const ShapeAverageOptions& options);
 
 }  // namespace sdm

@@ -8,7 +8,9 @@
 
 namespace sdm {
 
-double ShapeMode::stdDev() const { return std::sqrt(variance); }
+double ShapeMode::stdDev() const {
+  return std::sqrt(variance);
+}
 
 ShapeModes principalModes(std::span<const std::vector<glm::dvec3>> shapes, std::span<const glm::dvec3> mean,
                           std::size_t count) {
@@ -30,7 +32,8 @@ ShapeModes principalModes(std::span<const std::vector<glm::dvec3>> shapes, std::
   gram.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
   gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
-  if (eigen.info() != Eigen::Success) throw std::runtime_error("principalModes: the eigensolver did not converge");
+  if (eigen.info() != Eigen::Success)
+    throw std::runtime_error("principalModes: the eigensolver did not converge");
 
   const double total = gram.trace();
   result.totalVariance = total / double(n - 1);
@@ -51,8 +54,9 @@ ShapeModes principalModes(std::span<const std::vector<glm::dvec3>> shapes, std::
     // error eps * largest / its eigenvalue): orthogonalizing against them removes it.
     for (std::size_t j = 0; j < k; ++j)
       if (eigenvalues[j] > 0.0)
-        directions.col(Eigen::Index(k)) -= directions.col(Eigen::Index(j)).dot(directions.col(Eigen::Index(k))) *
-                                           directions.col(Eigen::Index(j));
+        directions.col(Eigen::Index(k)) -=
+            directions.col(Eigen::Index(j)).dot(directions.col(Eigen::Index(k))) *
+            directions.col(Eigen::Index(j));
     directions.col(Eigen::Index(k)).normalize();
   }
   // Each input's coordinate along each direction.
@@ -63,7 +67,8 @@ ShapeModes principalModes(std::span<const std::vector<glm::dvec3>> shapes, std::
     if (eigenvalues[k] > 0.0) {
       const auto direction = directions.col(Eigen::Index(k));
       for (std::size_t v = 0; v < mean.size(); ++v)
-        mode.direction[v] = {direction(Eigen::Index(3 * v)), direction(Eigen::Index(3 * v + 1)), direction(Eigen::Index(3 * v + 2))};
+        mode.direction[v] = {direction(Eigen::Index(3 * v)), direction(Eigen::Index(3 * v + 1)),
+                             direction(Eigen::Index(3 * v + 2))};
       mode.variance = eigenvalues[k] / double(n - 1);
       mode.varianceShare = eigenvalues[k] / total;
       for (std::size_t i = 0; i < n; ++i)

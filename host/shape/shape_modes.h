@@ -16,9 +16,9 @@ struct ShapeMode {
 };
 
 struct ShapeModes {
-  std::vector<ShapeMode> modes;                    // largest variance first
+  std::vector<ShapeMode> modes;                   // largest variance first
   std::vector<std::vector<double>> coefficients;  // [input][mode], in units of the mode's std dev
-  double totalVariance = 0.0;                      // sum of the squared distances to the mean / (n - 1)
+  double totalVariance = 0.0;                     // sum of the squared distances to the mean / (n - 1)
 };
 
 /// The first `count` modes (count <= shapes - 1). Input i is mean + sum over k of

@@ -1,8 +1,7 @@
 // sdm average refuses what cannot be averaged with one line naming the file or the option,
 // exit 2, and no output file; its inputs are never touched.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "io/mesh_io.h"
 #include "primitives/primitives.h"
@@ -14,7 +13,9 @@ using namespace sdm::test;
 
 namespace {
 
-std::string quote(const std::filesystem::path& path) { return shellQuote(path.string()); }
+std::string quote(const std::filesystem::path& path) {
+  return shellQuote(path.string());
+}
 
 void expectOneLineRefusal(const CommandResult& result, const std::string& phrase) {
   INFO("stderr: " << result.err);
@@ -26,7 +27,8 @@ void expectOneLineRefusal(const CommandResult& result, const std::string& phrase
 
 }  // namespace
 
-TEST_CASE("sdm average refuses fits that are not of one template, and broken files", "[shape][average][bad-input]") {
+TEST_CASE("sdm average refuses fits that are not of one template, and broken files",
+          "[shape][average][bad-input]") {
   const auto dir = scratchDir("average-bad-input");
   const Mesh sphere = sphereL2();
   const auto a = dir / "a.glb";
@@ -42,7 +44,8 @@ TEST_CASE("sdm average refuses fits that are not of one template, and broken fil
   fewerFaces.triangles.pop_back();
   const auto fewer = dir / "fewer.glb";
   writeMesh(fewerFaces, fewer);
-  writeFile(dir / "nan.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  writeFile(dir / "nan.off",
+            "OFF\n4 4 0\n0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
   writeFile(dir / "empty.glb", "");
   writeFile(dir / "truncated.glb", readFile(a).substr(0, 200));
   writeFile(dir / "not-json.json", "{\"items\": [");
@@ -53,7 +56,8 @@ TEST_CASE("sdm average refuses fits that are not of one template, and broken fil
     std::string arguments, phrase;
   };
   const std::vector<Case> cases{
-      {quote(a) + " " + quote(coarse), "b.glb: 642 vertices, but " + a.string() + " has 162 (all fits must come from one template)"},
+      {quote(a) + " " + quote(coarse),
+       "b.glb: 642 vertices, but " + a.string() + " has 162 (all fits must come from one template)"},
       {quote(a) + " " + quote(fewer), "fewer.glb: 319 faces, but"},
       {quote(a) + " " + quote(flipped), "flipped.glb: face 7 is"},
       {quote(a) + " " + quote(dir / "nan.off"), "nan.off: "},
@@ -88,9 +92,11 @@ TEST_CASE("sdm average never overwrites an input", "[shape][average][bad-input]"
   writeMesh(sphereL2(), a);
   writeMesh(sphereL2(), b);
   const std::string before = readFile(b);
-  expectOneLineRefusal(runSdm("average " + quote(a) + " " + quote(b) + " -o " + quote(b)), "would overwrite the input");
-  CHECK(readFile(b) == before);
-  expectOneLineRefusal(runSdm("average " + quote(a) + " -o " + quote(dir / "mean.glb") + " --report " + quote(a)),
+  expectOneLineRefusal(runSdm("average " + quote(a) + " " + quote(b) + " -o " + quote(b)),
                        "would overwrite the input");
+  CHECK(readFile(b) == before);
+  expectOneLineRefusal(
+      runSdm("average " + quote(a) + " -o " + quote(dir / "mean.glb") + " --report " + quote(a)),
+      "would overwrite the input");
   expectOneLineRefusal(runSdm("average " + quote(a) + " -o " + quote(dir / "mean.stl")), "does not write");
 }

@@ -1,7 +1,6 @@
 // sdm average end to end: the mean and the modes read back from the written files, the report's
 // coefficients rebuilding each aligned input, the template's attributes kept, and the manifest.
 #include <catch2/catch.hpp>
-
 #include <glm/geometric.hpp>
 
 #include "io/mesh_io.h"
@@ -15,16 +14,20 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string quote(const std::filesystem::path& path) { return shellQuote(path.string()); }
+std::string quote(const std::filesystem::path& path) {
+  return shellQuote(path.string());
+}
 
 // Writes each shape on the sphere's connectivity as DIR/fit<i>.glb; returns the paths as arguments.
-std::string writeFits(const std::filesystem::path& dir, const Mesh& mesh, const std::vector<std::vector<glm::vec3>>& shapes,
+std::string writeFits(const std::filesystem::path& dir, const Mesh& mesh,
+                      const std::vector<std::vector<glm::vec3>>& shapes,
                       const std::string& extension = ".glb") {
   std::string arguments;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const auto path = dir / ("fit" + std::to_string(i) + extension);
     writeWithPositions(mesh, shapes[i], path);
-    arguments += " " + quote(path);
+    arguments += ' ';  // a char, not " " + ...: that trips GCC 12's -Wrestrict
+    arguments += quote(path);
   }
   return arguments;
 }
@@ -52,8 +55,8 @@ std::vector<std::vector<glm::vec3>> posedShapes(const std::vector<glm::vec3>& ba
   const float s[] = {0.5f, -1.0f, 0.2f, 0.8f};
   std::vector<std::vector<glm::vec3>> shapes;
   for (int i = 0; i < 4; ++i)
-    shapes.push_back(moved(displaced(displaced(base, d, t[i]), e, s[i]), rotation({1.0, 0.5 * i, -1.0}, 30.0 * i),
-                           {0.5 * i, -1.0 * i, 2.0}));
+    shapes.push_back(moved(displaced(displaced(base, d, t[i]), e, s[i]),
+                           rotation({1.0, 0.5 * i, -1.0}, 30.0 * i), {0.5 * i, -1.0 * i, 2.0}));
   return shapes;
 }
 
@@ -70,8 +73,10 @@ TEST_CASE("sdm average of identical fits is that fit", "[shape][average][cli]") 
     REQUIRE(result.exitCode == 0);
     const Mesh mean = readMesh(out);
     REQUIRE(mean.triangles == sphere.triangles);
-    if (std::string(align) == "none") CHECK(mean.positions == sphere.positions);
-    else CHECK(maxDistance(mean.positions, sphere.positions) < 1e-6);
+    if (std::string(align) == "none")
+      CHECK(mean.positions == sphere.positions);
+    else
+      CHECK(maxDistance(mean.positions, sphere.positions) < 1e-6);
   }
 }
 
@@ -84,8 +89,8 @@ TEST_CASE("sdm average: the known mean, the first mode along d, rebuilt inputs",
   for (float ti : t) shapes.push_back(displaced(sphere.positions, d, ti));
   const auto out = dir / "mean.glb";
   const auto report = dir / "mean.json";
-  const CommandResult result =
-      runSdm("average" + writeFits(dir, sphere, shapes) + " -o " + quote(out) + " --modes 3 --report " + quote(report));
+  const CommandResult result = runSdm("average" + writeFits(dir, sphere, shapes) + " -o " + quote(out) +
+                                      " --modes 3 --report " + quote(report));
   INFO(result.err);
   REQUIRE(result.exitCode == 0);
   CHECK(maxDistance(readMesh(out).positions, displaced(sphere.positions, d, 0.75f)) < 1e-5);
@@ -132,7 +137,8 @@ TEST_CASE("sdm average --align rigid: posed inputs rebuilt from the mean, the mo
       CHECK(shares == Approx(1.0).epsilon(1e-6));
       REQUIRE(written.extras["sdm_modes"].size() == 3);
       for (std::size_t k = 0; k < 3; ++k)
-        CHECK(double(written.extras["sdm_modes"][k]["std_dev"]) == Approx(double(report["modes"][k]["std_dev"])));
+        CHECK(double(written.extras["sdm_modes"][k]["std_dev"]) ==
+              Approx(double(report["modes"][k]["std_dev"])));
       for (std::size_t i = 0; i < shapes.size(); ++i) {
         const Json& input = report["inputs"][i];
         std::vector<glm::vec3> rebuilt = mean.positions;
@@ -147,14 +153,16 @@ TEST_CASE("sdm average --align rigid: posed inputs rebuilt from the mean, the mo
   }
 }
 
-TEST_CASE("sdm average --align rigid: moved copies of one shape average back to it", "[shape][average][cli]") {
+TEST_CASE("sdm average --align rigid: moved copies of one shape average back to it",
+          "[shape][average][cli]") {
   const auto dir = scratchDir("average-rigid-copies");
   const Mesh sphere = sphereL2();
   const std::vector<glm::vec3> shape = displaced(sphere.positions, bumpField(sphere.positions), 1.0f);
   const std::vector<std::vector<glm::vec3>> copies{shape, moved(shape, rotation({0, 1, 0}, 90.0), {3, 0, 0}),
                                                    moved(shape, rotation({1, 1, 1}, -45.0), {0, -2, 1})};
   const auto out = dir / "mean.glb";
-  const CommandResult result = runSdm("average" + writeFits(dir, sphere, copies) + " -o " + quote(out) + " --align rigid");
+  const CommandResult result =
+      runSdm("average" + writeFits(dir, sphere, copies) + " -o " + quote(out) + " --align rigid");
   INFO(result.err);
   REQUIRE(result.exitCode == 0);
   // The mean lies in the first input's frame.
@@ -179,9 +187,10 @@ TEST_CASE("sdm average keeps the template's UVs and drops the fits' own scalars"
   REQUIRE(fit.texcoords.size() == 1);
   const std::vector<glm::vec3> d = bumpField(fit.positions);
   const auto out = dir / "mean.glb";
-  const CommandResult result = runSdm("average" + writeFits(dir, fit, {displaced(fit.positions, d, 1.0f),
-                                                                      displaced(fit.positions, d, -1.0f)}) +
-                                      " -o " + quote(out) + " --modes 1");
+  const CommandResult result =
+      runSdm("average" +
+             writeFits(dir, fit, {displaced(fit.positions, d, 1.0f), displaced(fit.positions, d, -1.0f)}) +
+             " -o " + quote(out) + " --modes 1");
   INFO(result.err);
   REQUIRE(result.exitCode == 0);
   const Mesh mean = readMesh(out);
@@ -189,7 +198,8 @@ TEST_CASE("sdm average keeps the template's UVs and drops the fits' own scalars"
   CHECK(mean.texcoords[0] == uvs);
   REQUIRE(mean.normals.size() == mean.vertexCount());
   // The mean is the sphere again: its normals point outwards.
-  for (std::size_t v = 0; v < mean.vertexCount(); ++v) CHECK(glm::dot(mean.normals[v], glm::normalize(mean.positions[v])) > 0.9f);
+  for (std::size_t v = 0; v < mean.vertexCount(); ++v)
+    CHECK(glm::dot(mean.normals[v], glm::normalize(mean.positions[v])) > 0.9f);
   std::vector<std::string> scalars;
   for (const ScalarAttribute& s : mean.scalars) scalars.push_back(s.name);
   CHECK(scalars == std::vector<std::string>{"_THICKNESS"});
@@ -200,8 +210,8 @@ TEST_CASE("sdm average -o mean.obj writes the mean and says in one line that the
   const auto dir = scratchDir("average-obj");
   const Mesh sphere = sphereL2();
   const std::vector<glm::vec3> d = bumpField(sphere.positions);
-  const std::string fits =
-      writeFits(dir, sphere, {displaced(sphere.positions, d, 1.0f), displaced(sphere.positions, d, -1.0f)}, ".off");
+  const std::string fits = writeFits(
+      dir, sphere, {displaced(sphere.positions, d, 1.0f), displaced(sphere.positions, d, -1.0f)}, ".off");
   const auto out = dir / "mean.obj";
   const CommandResult result = runSdm("average" + fits + " -o " + quote(out) + " --modes 1");
   INFO(result.err);

@@ -1,10 +1,10 @@
 // Procrustes: the best fit recovers a known motion, and rotated, moved (and scaled) copies of one
 // shape average back to that shape in the first copy's frame.
-#include <catch2/catch.hpp>
+#include "shape/procrustes.h"
 
+#include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
-#include "shape/procrustes.h"
 #include "shape/shape_test_helpers.h"
 
 using namespace sdm;
@@ -12,7 +12,9 @@ using namespace sdm::test;
 
 namespace {
 
-std::vector<glm::dvec3> toDouble(const std::vector<glm::vec3>& points) { return {points.begin(), points.end()}; }
+std::vector<glm::dvec3> toDouble(const std::vector<glm::vec3>& points) {
+  return {points.begin(), points.end()};
+}
 
 std::vector<glm::vec3> scaledAbout(const std::vector<glm::vec3>& points, float scale) {
   std::vector<glm::vec3> out;
@@ -50,9 +52,9 @@ TEST_CASE("the best rigid fit never mirrors", "[shape][procrustes]") {
 TEST_CASE("moved copies of one shape align back onto it", "[shape][procrustes]") {
   const Mesh sphere = sphereL2();
   const std::vector<glm::vec3> shape = displaced(sphere.positions, bumpField(sphere.positions), 1.0f);
-  const std::vector<std::vector<glm::vec3>> copies{
-      shape, moved(shape, rotation({0, 0, 1}, 40.0), {1, 2, 3}), moved(shape, rotation({1, 1, 0}, -120.0), {-4, 0, 0.5}),
-      moved(shape, rotation({0.3, -1, 0.2}, 175.0), {0, 0, -2})};
+  const std::vector<std::vector<glm::vec3>> copies{shape, moved(shape, rotation({0, 0, 1}, 40.0), {1, 2, 3}),
+                                                   moved(shape, rotation({1, 1, 0}, -120.0), {-4, 0, 0.5}),
+                                                   moved(shape, rotation({0.3, -1, 0.2}, 175.0), {0, 0, -2})};
   const std::vector<std::span<const glm::vec3>> spans(copies.begin(), copies.end());
 
   SECTION("rigid") {
@@ -60,7 +62,8 @@ TEST_CASE("moved copies of one shape align back onto it", "[shape][procrustes]")
     std::vector<glm::vec3> mean(result.mean.begin(), result.mean.end());
     CHECK(maxDistance(mean, shape) < 1e-5);
     CHECK(result.iterations <= 3);
-    for (const auto& aligned : result.aligned) CHECK(maxDistance({aligned.begin(), aligned.end()}, shape) < 1e-5);
+    for (const auto& aligned : result.aligned)
+      CHECK(maxDistance({aligned.begin(), aligned.end()}, shape) < 1e-5);
   }
   SECTION("similarity, with scaled copies") {
     std::vector<std::vector<glm::vec3>> scaled = copies;
@@ -77,7 +80,8 @@ TEST_CASE("moved copies of one shape align back onto it", "[shape][procrustes]")
     glm::dvec3 centroid(0.0);
     for (const glm::vec3& p : shape) centroid += glm::dvec3(p) / double(shape.size());
     std::vector<glm::vec3> expected;
-    for (const glm::vec3& p : shape) expected.push_back(glm::vec3(centroid + (glm::dvec3(p) - centroid) * (4.5 / 4.0)));
+    for (const glm::vec3& p : shape)
+      expected.push_back(glm::vec3(centroid + (glm::dvec3(p) - centroid) * (4.5 / 4.0)));
     CHECK(maxDistance(mean, expected) < 1e-5);
   }
   SECTION("none leaves the inputs where they are") {

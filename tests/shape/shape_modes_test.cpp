@@ -1,7 +1,6 @@
 // The mean and the principal modes of shapes with a known mean and a known variation:
 // base + t_i * d has mean base + mean(t) * d and one mode, along d.
 #include <catch2/catch.hpp>
-
 #include <glm/geometric.hpp>
 #include <numeric>
 
@@ -19,7 +18,8 @@ double dot(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
   return sum;
 }
 
-ShapeAverage averageOf(const std::vector<std::vector<glm::vec3>>& shapes, Alignment alignment, std::size_t modes) {
+ShapeAverage averageOf(const std::vector<std::vector<glm::vec3>>& shapes, Alignment alignment,
+                       std::size_t modes) {
   const std::vector<std::span<const glm::vec3>> spans(shapes.begin(), shapes.end());
   return averageShapes(spans, {alignment, modes});
 }
@@ -88,7 +88,8 @@ TEST_CASE("modes are orthonormal, their shares sum to at most 1, and rebuild the
         std::vector<glm::vec3> rebuilt = average.mean;
         for (std::size_t k = 0; k < count; ++k)
           for (std::size_t v = 0; v < rebuilt.size(); ++v)
-            rebuilt[v] += glm::vec3(average.modes.coefficients[i][k] * modes[k].stdDev() * modes[k].direction[v]);
+            rebuilt[v] +=
+                glm::vec3(average.modes.coefficients[i][k] * modes[k].stdDev() * modes[k].direction[v]);
         CHECK(maxDistance(rebuilt, shapes[i]) < 1e-5);
       }
     }

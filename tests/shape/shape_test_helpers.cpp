@@ -10,15 +10,19 @@
 
 namespace sdm::test {
 
-Mesh sphereL2() { return makePrimitive(parsePrimitiveSpec("sphere:L2")); }
+Mesh sphereL2() {
+  return makePrimitive(parsePrimitiveSpec("sphere:L2"));
+}
 
 std::vector<glm::vec3> bumpField(const std::vector<glm::vec3>& positions) {
   std::vector<glm::vec3> field;
-  for (const glm::vec3& p : positions) field.push_back({0.3f * p.x * p.y, 0.2f * std::sin(3.0f * p.z), 0.25f * p.x * p.x});
+  for (const glm::vec3& p : positions)
+    field.push_back({0.3f * p.x * p.y, 0.2f * std::sin(3.0f * p.z), 0.25f * p.x * p.x});
   return field;
 }
 
-std::vector<glm::vec3> displaced(const std::vector<glm::vec3>& base, const std::vector<glm::vec3>& field, float t) {
+std::vector<glm::vec3> displaced(const std::vector<glm::vec3>& base, const std::vector<glm::vec3>& field,
+                                 float t) {
   std::vector<glm::vec3> out(base.size());
   for (std::size_t v = 0; v < base.size(); ++v) out[v] = base[v] + t * field[v];
   return out;
@@ -34,7 +38,8 @@ glm::dmat3 rotation(glm::dvec3 axis, double degrees) {
                     glm::dvec3(x * z * k + y * s, y * z * k - x * s, c + z * z * k));
 }
 
-std::vector<glm::vec3> moved(const std::vector<glm::vec3>& points, const glm::dmat3& r, const glm::dvec3& translation) {
+std::vector<glm::vec3> moved(const std::vector<glm::vec3>& points, const glm::dmat3& r,
+                             const glm::dvec3& translation) {
   std::vector<glm::vec3> out;
   for (const glm::vec3& p : points) out.push_back(glm::vec3(r * glm::dvec3(p) + translation));
   return out;
@@ -63,7 +68,8 @@ WrittenMorphTargets readMorphTargets(const std::filesystem::path& gltf) {
   return written;
 }
 
-void writeWithPositions(Mesh mesh, const std::vector<glm::vec3>& positions, const std::filesystem::path& path) {
+void writeWithPositions(Mesh mesh, const std::vector<glm::vec3>& positions,
+                        const std::filesystem::path& path) {
   mesh.positions = positions;
   writeMesh(mesh, path);
 }

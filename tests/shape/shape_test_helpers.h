@@ -1,11 +1,10 @@
 #pragma once
 // Shapes with a known mean and known modes for the averaging tests: a small sphere, a smooth
 // displacement field over it, rigid motions, and the morph targets read back from a written glTF.
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -20,13 +19,15 @@ Mesh sphereL2();
 std::vector<glm::vec3> bumpField(const std::vector<glm::vec3>& positions);
 
 /// base + t * field, vertex by vertex.
-std::vector<glm::vec3> displaced(const std::vector<glm::vec3>& base, const std::vector<glm::vec3>& field, float t);
+std::vector<glm::vec3> displaced(const std::vector<glm::vec3>& base, const std::vector<glm::vec3>& field,
+                                 float t);
 
 /// Rotation by `degrees` about `axis` (unit or not).
 glm::dmat3 rotation(glm::dvec3 axis, double degrees);
 
 /// rotation * p + translation for every point.
-std::vector<glm::vec3> moved(const std::vector<glm::vec3>& points, const glm::dmat3& rotation, const glm::dvec3& translation);
+std::vector<glm::vec3> moved(const std::vector<glm::vec3>& points, const glm::dmat3& rotation,
+                             const glm::dvec3& translation);
 
 /// The largest distance between corresponding points.
 double maxDistance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b);
@@ -39,6 +40,7 @@ struct WrittenMorphTargets {
 WrittenMorphTargets readMorphTargets(const std::filesystem::path& gltf);
 
 /// A mesh at `path` with `positions` in place of `mesh`'s.
-void writeWithPositions(Mesh mesh, const std::vector<glm::vec3>& positions, const std::filesystem::path& path);
+void writeWithPositions(Mesh mesh, const std::vector<glm::vec3>& positions,
+                        const std::filesystem::path& path);
 
 }  // namespace sdm::test

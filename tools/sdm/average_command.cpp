@@ -1,14 +1,14 @@
 // sdm average FIT... -o MEAN.glb: the vertex-by-vertex mean of fits of one template, after an
 // optional Procrustes alignment, with the first principal modes as glTF morph targets
 // (docs/average.md).
-#include <nlohmann/json.hpp>
+#include <sys/resource.h>
 
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
-#include <sys/resource.h>
 
 #include "average_inputs.h"
 #include "commands.h"
@@ -39,12 +39,17 @@ struct AverageOptions {
 const std::map<std::string, Alignment> kAlignments{
     {"none", Alignment::None}, {"rigid", Alignment::Rigid}, {"similarity", Alignment::Similarity}};
 
-std::string modeName(std::size_t k) { return "mode_" + std::to_string(k + 1); }
+std::string modeName(std::size_t k) {
+  return "mode_" + std::to_string(k + 1);
+}
 
 nlohmann::json transformJson(const SimilarityTransform& t) {
   nlohmann::json rows = nlohmann::json::array();
-  for (int row = 0; row < 3; ++row) rows.push_back({t.rotation[0][row], t.rotation[1][row], t.rotation[2][row]});
-  return {{"rotation", rows}, {"scale", t.scale}, {"translation", {t.translation.x, t.translation.y, t.translation.z}}};
+  for (int row = 0; row < 3; ++row)
+    rows.push_back({t.rotation[0][row], t.rotation[1][row], t.rotation[2][row]});
+  return {{"rotation", rows},
+          {"scale", t.scale},
+          {"translation", {t.translation.x, t.translation.y, t.translation.z}}};
 }
 
 nlohmann::json modesJson(const ShapeModes& modes) {
@@ -62,7 +67,8 @@ Mesh meanMesh(Mesh first, const ShapeAverage& average) {
   Mesh mesh = std::move(first);
   mesh.source.reset();
   mesh.positions = average.mean;
-  std::erase_if(mesh.scalars, [](const ScalarAttribute& s) { return s.name == "_ERROR" || s.name == "_SUPPORT"; });
+  std::erase_if(mesh.scalars,
+                [](const ScalarAttribute& s) { return s.name == "_ERROR" || s.name == "_SUPPORT"; });
   const WeldedMesh welded = weld(mesh);
   mesh.normals = recomputeNormals(welded.welding, welded.positions, welded.triangles);
   for (std::size_t k = 0; k < average.modes.modes.size(); ++k) {
@@ -79,8 +85,8 @@ Mesh meanMesh(Mesh first, const ShapeAverage& average) {
   return mesh;
 }
 
-nlohmann::json reportJson(const AverageOptions& o, const std::vector<std::string>& files, const ShapeAverage& average,
-                          const Mesh& mesh, bool modesWritten) {
+nlohmann::json reportJson(const AverageOptions& o, const std::vector<std::string>& files,
+                          const ShapeAverage& average, const Mesh& mesh, bool modesWritten) {
   nlohmann::json inputs = nlohmann::json::array();
   for (std::size_t i = 0; i < files.size(); ++i)
     inputs.push_back({{"file", files[i]},
@@ -92,7 +98,9 @@ nlohmann::json reportJson(const AverageOptions& o, const std::vector<std::string
           {"vertices", mesh.vertexCount()},
           {"faces", mesh.faceCount()},
           {"alignment",
-           {{"kind", o.align}, {"iterations", average.alignmentIterations}, {"last_change", average.alignmentChange}}},
+           {{"kind", o.align},
+            {"iterations", average.alignmentIterations},
+            {"last_change", average.alignmentChange}}},
           {"total_variance", average.modes.totalVariance},
           {"modes", modes},
           {"modes_written", modesWritten},
@@ -103,19 +111,24 @@ nlohmann::json reportJson(const AverageOptions& o, const std::vector<std::string
 
 void addAverageCommand(CLI::App& app) {
   auto o = std::make_shared<AverageOptions>();
-  CLI::App* command = app.add_subcommand("average", "Average fits of one template vertex by vertex, optionally after "
-                                                    "Procrustes alignment, with principal modes as morph targets; "
-                                                    "see docs/average.md");
+  CLI::App* command = app.add_subcommand("average",
+                                         "Average fits of one template vertex by vertex, optionally after "
+                                         "Procrustes alignment, with principal modes as morph targets; "
+                                         "see docs/average.md");
   command->add_option("FIT", o->fits, "Fitted meshes of one template (same vertices, same faces)");
-  command->add_option("--manifest", o->manifest, "A batch summary (JSON with \"items\"): average its items with status \"ok\"");
-  command->add_option("-o,--output", o->output, "The mean (.glb/.gltf carry the modes; .obj/.ply/.off the mean only)")
+  command->add_option("--manifest", o->manifest,
+                      "A batch summary (JSON with \"items\"): average its items with status \"ok\"");
+  command
+      ->add_option("-o,--output", o->output,
+                   "The mean (.glb/.gltf carry the modes; .obj/.ply/.off the mean only)")
       ->required();
   command->add_option("--align", o->align, "Procrustes alignment before averaging: none, rigid or similarity")
       ->check(CLI::IsMember({"none", "rigid", "similarity"}))
       ->capture_default_str();
   command->add_option("--modes", o->modes, "Principal modes written as morph targets, at most inputs - 1")
       ->check(within(ranges::kModes));
-  command->add_option("--report", o->report, "Write a JSON report: modes, per-input coefficients and alignment");
+  command->add_option("--report", o->report,
+                      "Write a JSON report: modes, per-input coefficients and alignment");
   command->callback([o] {
     const auto start = Clock::now();
     if (o->fits.empty() == o->manifest.empty())
@@ -128,15 +141,15 @@ void addAverageCommand(CLI::App& app) {
       const ManifestFits listed = readManifest(o->manifest);
       files = listed.files;
       if (listed.leftOut > 0)
-        std::cerr << "sdm average: " << o->manifest << ": " << listed.leftOut << " of " << listed.leftOut + files.size()
-                  << " items left out (status not \"ok\")\n";
+        std::cerr << "sdm average: " << o->manifest << ": " << listed.leftOut << " of "
+                  << listed.leftOut + files.size() << " items left out (status not \"ok\")\n";
     }
     for (const std::string& file : files) inputs.push_back({"FIT", file});
     checkOutputs({{"-o", o->output}, {"--report", o->report}}, inputs);
     if (o->modes > files.size() - 1)
-      throw InputError("--modes: " + std::to_string(o->modes) + " asked for, but " + std::to_string(files.size()) +
-                       (files.size() == 1 ? " fit has" : " fits have") + " at most " + std::to_string(files.size() - 1) +
-                       " (inputs - 1)");
+      throw InputError("--modes: " + std::to_string(o->modes) + " asked for, but " +
+                       std::to_string(files.size()) + (files.size() == 1 ? " fit has" : " fits have") +
+                       " at most " + std::to_string(files.size() - 1) + " (inputs - 1)");
 
     AverageInputs fits = readFits(files);
     std::vector<std::span<const glm::vec3>> shapes(fits.positions.begin(), fits.positions.end());
@@ -158,8 +171,8 @@ void addAverageCommand(CLI::App& app) {
       file.stream() << report.dump(2) << "\n";
       file.commit();
     }
-    std::cerr << "sdm average: wrote " << o->output << " (mean of " << files.size() << " fits, " << mesh.vertexCount()
-              << " vertices, " << average.modes.modes.size() << " modes)\n";
+    std::cerr << "sdm average: wrote " << o->output << " (mean of " << files.size() << " fits, "
+              << mesh.vertexCount() << " vertices, " << average.modes.modes.size() << " modes)\n";
   });
 }
 

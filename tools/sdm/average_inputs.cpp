@@ -1,9 +1,8 @@
 #include "average_inputs.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "io/input/file_bytes.h"
@@ -19,24 +18,26 @@ std::string faceText(const glm::uvec3& f) {
 }
 
 // Fits of one template have its vertices and its faces, in its order.
-void requireSameTemplate(const Mesh& mesh, const std::string& path, const Mesh& first, const std::string& firstPath) {
+void requireSameTemplate(const Mesh& mesh, const std::string& path, const Mesh& first,
+                         const std::string& firstPath) {
   const std::string why = " (all fits must come from one template)";
   if (mesh.vertexCount() != first.vertexCount())
-    throw InputError(path + ": " + std::to_string(mesh.vertexCount()) + " vertices, but " + firstPath + " has " +
-                     std::to_string(first.vertexCount()) + why);
+    throw InputError(path + ": " + std::to_string(mesh.vertexCount()) + " vertices, but " + firstPath +
+                     " has " + std::to_string(first.vertexCount()) + why);
   if (mesh.faceCount() != first.faceCount())
     throw InputError(path + ": " + std::to_string(mesh.faceCount()) + " faces, but " + firstPath + " has " +
                      std::to_string(first.faceCount()) + why);
   for (std::size_t f = 0; f < mesh.faceCount(); ++f)
     if (mesh.triangles[f] != first.triangles[f])
-      throw InputError(path + ": face " + std::to_string(f) + " is " + faceText(mesh.triangles[f]) + ", but " + firstPath +
-                       "'s is " + faceText(first.triangles[f]) + why);
+      throw InputError(path + ": face " + std::to_string(f) + " is " + faceText(mesh.triangles[f]) +
+                       ", but " + firstPath + "'s is " + faceText(first.triangles[f]) + why);
 }
 
 Mesh readFit(const std::string& path) {
   Mesh mesh = readMesh(path);
   if (mesh.faceCount() == 0)
-    throw InputError(path + ": no faces (the mesh has " + std::to_string(mesh.vertexCount()) + " vertices; a fit has its template's faces)");
+    throw InputError(path + ": no faces (the mesh has " + std::to_string(mesh.vertexCount()) +
+                     " vertices; a fit has its template's faces)");
   for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
     const glm::vec3 p = mesh.positions[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
@@ -49,7 +50,8 @@ Mesh readFit(const std::string& path) {
 
 ManifestFits readManifest(const std::string& path) {
   const std::string bytes = readFileBytes(path);
-  if (bytes.empty()) throw InputError(path + ": empty file (expected a batch summary, a JSON object with \"items\")");
+  if (bytes.empty())
+    throw InputError(path + ": empty file (expected a batch summary, a JSON object with \"items\")");
   nlohmann::json summary;
   try {
     summary = nlohmann::json::parse(withoutUtf8Bom(bytes));

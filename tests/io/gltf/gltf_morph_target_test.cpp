@@ -23,7 +23,8 @@ Mesh withTargets(Mesh mesh) {
 
 }  // namespace
 
-TEST_CASE("morph targets are written as POSITION targets with their names and the mesh's extras", "[io][gltf]") {
+TEST_CASE("morph targets are written as POSITION targets with their names and the mesh's extras",
+          "[io][gltf]") {
   const auto dir = sdm::test::scratchDir("gltf-morph-targets");
   const Mesh mesh = withTargets(makeGridSphere(4, 6));
   for (const char* name : {"targets.glb", "targets.gltf"}) {
@@ -37,7 +38,8 @@ TEST_CASE("morph targets are written as POSITION targets with their names and th
     const auto& primitive = document->model.meshes.at(0).primitives.at(0);
     REQUIRE(primitive.targets.size() == 2);
     for (std::size_t k = 0; k < 2; ++k) {
-      const auto values = sdm::gltf::readFloatAccessor(document->model, primitive.targets[k].at("POSITION"), "target", name);
+      const auto values =
+          sdm::gltf::readFloatAccessor(document->model, primitive.targets[k].at("POSITION"), "target", name);
       REQUIRE(values.count == mesh.vertexCount());
       for (std::size_t v = 0; v < values.count; ++v)
         CHECK(glm::vec3(values.values[3 * v], values.values[3 * v + 1], values.values[3 * v + 2]) ==
@@ -51,7 +53,8 @@ TEST_CASE("morph targets are written as POSITION targets with their names and th
 TEST_CASE("a glTF mesh given morph targets of its own is written fresh, without the source's", "[io][gltf]") {
   const auto dir = sdm::test::scratchDir("gltf-morph-targets-source");
   Mesh read = readMesh(saveRichAsset(dir, "rich", Packaging::Glb));
-  REQUIRE(dynamic_cast<const GltfDocument&>(*read.source).json.contains("skins"));  // it has a skin and a target
+  REQUIRE(
+      dynamic_cast<const GltfDocument&>(*read.source).json.contains("skins"));  // it has a skin and a target
   const auto path = dir / "with-targets.glb";
   writeMesh(withTargets(read), path);
   const auto document = sdm::gltf::loadGltfDocument(path);
