@@ -132,23 +132,37 @@ std::vector<glm::vec3> recomputeNormals(const Welding& welding, std::span<const 
   return normals;
 }
 
-PreparedTemplate prepareTemplate(const std::string& input) {
+namespace {
+
+PreparedTemplate preparedTemplate(Mesh mesh, const std::string& input, nlohmann::json inputs) {
   PreparedTemplate out;
   out.input = input;
-  out.isPrimitive = isPrimitiveInput(input);
-  if (out.isPrimitive) {
-    out.spec = parsePrimitiveSpec(input);
-    out.mesh = makePrimitive(out.spec);
-    out.inputs = {{"primitive", specJson(out.spec)}};
-  } else {
-    out.mesh = readMesh(input);
-    requireFittable(out.mesh, input);
-    out.inputs = {{"file", input}};
-  }
+  out.mesh = std::move(mesh);
+  out.inputs = std::move(inputs);
   out.inputs["vertices"] = out.mesh.vertexCount();
   out.inputs["faces"] = out.mesh.faceCount();
   out.welded = weld(out.mesh);
   return out;
+}
+
+}  // namespace
+
+PreparedTemplate prepareTemplate(const std::string& input) {
+  if (isPrimitiveInput(input)) {
+    const PrimitiveSpec spec = parsePrimitiveSpec(input);
+    PreparedTemplate out = preparedTemplate(makePrimitive(spec), input, {{"primitive", specJson(spec)}});
+    out.isPrimitive = true;
+    out.spec = spec;
+    return out;
+  }
+  Mesh mesh = readMesh(input);
+  requireFittable(mesh, input);
+  return preparedTemplate(std::move(mesh), input, {{"file", input}});
+}
+
+PreparedTemplate prepareTemplate(Mesh mesh, const std::string& label) {
+  requireFittable(mesh, label);
+  return preparedTemplate(std::move(mesh), label, {{"mesh", label}});
 }
 
 void shareTemplateSphereMap(PreparedTemplate& prepared, double lambda) {
@@ -169,13 +183,13 @@ PreparedFit prepareFit(const PreparedTemplate& prepared, const FitRequest& reque
   // The target: a primitive, or a file of any kind, prepared (target_preparation.h). Both are
   // taken into a working frame first when the file's scale needs one (the target's, or the
   // template's when the target is a primitive placed inside it).
-  out.targetIsPrimitive = isPrimitiveInput(request.targetInput);
+  out.targetIsPrimitive = !request.targetMesh && isPrimitiveInput(request.targetInput);
   const FitOptions& options = request.options;
   PrimitiveSpec targetSpec;
   std::optional<LoadedTarget> loaded;
   Mesh targetFile;
   if (out.targetIsPrimitive) targetSpec = parsePrimitiveSpec(request.targetInput);
-  else targetFile = readMesh(request.targetInput);
+  else targetFile = request.targetMesh ? *request.targetMesh : readMesh(request.targetInput);
   if (!out.targetIsPrimitive) out.frame = workingFrame(targetFile.positions);
   else if (!out.templateIsPrimitive) out.frame = workingFrame(out.welded.positions);
   if (out.frame) {
@@ -232,7 +246,7 @@ PreparedFit prepareFit(const PreparedTemplate& prepared, const FitRequest& reque
     out.targetMesh.triangles = preparation.proxy.triangles;
     targetVertices = loaded->file.positions;
     targetAsRead = &loaded->file;
-    out.inputs["target"] = {{"file", request.targetInput}, {"point_cloud", preparation.isPointCloud()},
+    out.inputs["target"] = {{request.targetMesh ? "mesh" : "file", request.targetInput}, {"point_cloud", preparation.isPointCloud()},
                             {"preparation", preparation.toJson()}};
     out.inputs["target"]["vertices"] = loaded->file.vertexCount();
     out.inputs["target"]["faces"] = loaded->file.faceCount();

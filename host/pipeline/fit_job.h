@@ -25,6 +25,9 @@ enum class PlacementMode { Auto, None };
 struct FitRequest {
   std::string templateInput;  // a mesh file or a primitive spec ("sphere:L5")
   std::string targetInput;    // a mesh file, a point cloud with normals (.ply), or a primitive spec
+  /// The target already read or made in memory (a point cloud has no triangles); when set,
+  /// targetInput only names it in messages and the report.
+  std::optional<Mesh> targetMesh;
   FitOptions options;
   PlacementMode placement = PlacementMode::Auto;
   float primitiveFraction = tuning::kPrimitiveScale;  // size of a primitive target relative to a mesh template
@@ -91,6 +94,8 @@ struct PreparedTemplate {
 
 /// Reads (or generates) and validates a template. Throws InputError when it cannot be fitted.
 PreparedTemplate prepareTemplate(const std::string& input);
+/// The same for a template already in memory (`label` names it in messages and the report).
+PreparedTemplate prepareTemplate(Mesh mesh, const std::string& label);
 
 /// Computes the template's sphere map once, for every fit of it with this finish area weight
 /// (a fit whose inputs need a working frame computes its own: its rest shape is rescaled).

@@ -17,8 +17,7 @@
 #include "mesh/mesh_report.h"
 #include "mesh/weld.h"
 #include "option_ranges.h"
-#include "pipeline/fit_job.h"
-#include "primitives/primitives.h"
+#include "pipeline/eval_job.h"
 
 namespace sdm::cli {
 namespace {
@@ -34,59 +33,7 @@ struct EvalOptions {
   double coverageFraction = 0.01;
 };
 
-struct MeasuredTarget {
-  std::unique_ptr<TargetSurface> surface;  // the target (a primitive)
-  std::optional<LoadedTarget> file;        // or a file, prepared
-  std::string description;  // for the text table
-  const TargetSurface& measured() const { return file ? *file->proxy : *surface; }
-};
-
-// The mesh being measured: any readable mesh with faces and finite coordinates. Its topology is
-// reported, not required (an open or self-intersecting result is what eval is there to show).
-WeldedMesh readMeasuredMesh(const std::string& path) {
-  const Mesh mesh = readMesh(path);
-  const MeshReport report = inspectMesh(mesh);
-  if (report.faces == 0) throw InputError(path + ": no faces (the mesh has " + std::to_string(report.vertices) + " vertices)");
-  if (report.nonFiniteCoordinates > 0) throw InputError(firstProblemLine(report, path));  // checked first, so listed first
-  return weld(mesh);
-}
-
-// A primitive spec (unless a file of that name exists), or a file of any kind, prepared as
-// `sdm fit` prepares it (target_preparation.h).
-MeasuredTarget measuredTarget(const std::string& input) {
-  MeasuredTarget target;
-  if (looksLikePrimitiveSpec(input) && !std::filesystem::exists(input)) {
-    const PrimitiveSpec spec = parsePrimitiveSpec(input);
-    const WeldedMesh mesh = weld(makePrimitive(spec));
-    std::unique_ptr<AnalyticSurface> exact = makeAnalyticSurface(spec);
-    target.description = input + (exact ? " (exact surface)" : " (tessellated)");
-    target.surface = std::make_unique<TargetSurface>(mesh.positions, mesh.triangles, std::move(exact));
-    return target;
-  }
-  target.file = loadTarget(input);
-  const PreparedTarget& p = target.file->preparation;
-  target.description = input;
-  if (target.file->data)
-    target.description += std::string(" (") + (p.isPointCloud() ? "point cloud, " : "") + "measured against its data; proxy " +
-                          proxySourceName(p.source) + (p.simplified ? ", simplified" : "") + ")";
-  return target;
-}
-
-// The source must be the same mesh as MESH in another pose: same welded vertices, same faces.
-std::vector<glm::vec3> readSource(const std::string& path, const WeldedMesh& measured, const std::string& measuredPath) {
-  const WeldedMesh source = weld(readMesh(path));
-  const std::string prefix = path + ": not the same mesh as " + measuredPath;
-  if (source.positions.size() != measured.positions.size())
-    throw InputError(prefix + " (" + std::to_string(source.positions.size()) + " vs " +
-                     std::to_string(measured.positions.size()) + " vertices)");
-  if (source.triangles.size() != measured.triangles.size())
-    throw InputError(prefix + " (" + std::to_string(source.triangles.size()) + " vs " +
-                     std::to_string(measured.triangles.size()) + " faces)");
-  for (std::size_t f = 0; f < source.triangles.size(); ++f)
-    if (source.triangles[f] != measured.triangles[f])
-      throw InputError(prefix + " (face " + std::to_string(f) + " has other vertices)");
-  return source.positions;
-}
+WeldedMesh readMeasuredMesh(const std::string& path) { return measuredMesh(readMesh(path), path); }
 
 std::string number(double value) {
   char text[32];
@@ -150,20 +97,17 @@ void addEvalCommand(CLI::App& app) {
       ->check(within(ranges::kCoverage));
   command->callback([o] {
     const WeldedMesh mesh = readMeasuredMesh(o->mesh);
-    const std::vector<glm::vec3> source = o->source.empty() ? std::vector<glm::vec3>{} : readSource(o->source, mesh, o->mesh);
+    const std::vector<glm::vec3> source =
+        o->source.empty() ? std::vector<glm::vec3>{} : sourcePositions(readMesh(o->source), o->source, mesh, o->mesh);
     const MeasuredTarget target = measuredTarget(o->target);
     QualityOptions options;
     options.samples = o->samples;
     options.seed = o->seed;
     options.coverageFraction = o->coverageFraction;
-    const std::optional<DataReference> data = target.file ? target.file->dataReference() : std::nullopt;
+    const std::optional<DataReference> data = target.dataReference();
     const QualityReport report = evaluateQuality(mesh.positions, mesh.triangles, target.measured(), options, source,
                                                  data ? &*data : nullptr);
-    if (o->json) {
-      nlohmann::json j = report.toJson();
-      if (o->listDefects) j["flipped_face_list"] = report.flippedFaceList, j["self_intersecting_pair_list"] = report.selfIntersectingPairList;
-      std::cout << j.dump(2) << "\n";
-    }
+    if (o->json) std::cout << evalJson(report, o->listDefects).dump(2) << "\n";
     else printText(report, *o, mesh, target);
   });
 }
