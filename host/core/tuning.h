@@ -277,4 +277,11 @@ inline constexpr std::size_t kMinTargetPoints = 4;
 /// A cloud whose second principal extent is below this share of its first lies on one line.
 inline constexpr double kCollinearShare = 1e-6;
 
+// ---- the Python module ----
+
+/// Least seconds between two checks for Ctrl-C during a fit called from Python: each check takes
+/// the interpreter's lock, which another Python thread may hold for its switch interval (5 ms), and
+/// a user waits a twentieth of a second at most.
+inline constexpr double kPythonInterruptCheckSeconds = 0.05;
+
 }  // namespace sdm::tuning
