@@ -71,3 +71,11 @@ add_test(NAME "cluster/slurm array job"
                  ${CMAKE_CURRENT_BINARY_DIR}/cluster)
 set_tests_properties("cluster/slurm array job" PROPERTIES
                      TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS} LABELS cluster)
+
+# The Python module's tests (tests/python, pytest): it against the CLI built beside it.
+if(SDM_PYTHON)
+  add_test(NAME python/pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python/pytest PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SDM_PYTHON_DIR=${PROJECT_BINARY_DIR}/python;SDM_CLI=$<TARGET_FILE:sdm>"
+                       TIMEOUT ${SDM_TEST_TIMEOUT_SECONDS})
+endif()
