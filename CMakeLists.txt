@@ -25,7 +25,9 @@ endif()
 # and pybind11, are there. The module is a shared object made of the same static libraries as the
 # CLI, so every object is built position-independent when it is on.
 find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
-find_package(pybind11 2.6 CONFIG QUIET)
+if(Python3_FOUND)  # pybind11 would look for a Python of its own otherwise, and fail loudly
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
 if(Python3_FOUND AND pybind11_FOUND)
   set(SDM_PYTHON_DEFAULT ON)
 else()
