@@ -148,3 +148,16 @@ def test_two_threads_at_once_equal_one_after_the_other(files):
     assert not np.array_equal(alone[0], alone[1])
     # They ran at the same time: each began before the other ended (the GIL is let go).
     assert max(t[0] for t in times) < min(t[-1] for t in times)
+
+
+def test_vulkan_backend_equals_the_cli_and_refusals_are_the_clis(files, tmp_path):
+    run_cli("fit", files["template"], files["target"], "-o", tmp_path / "cli.off", "--seed", 5, "--finish-retries", 0,
+            "--backend", "vulkan", "--threads", 1)
+    result = sdm.fit(files["template"], files["target"], seed=5, finish_retries=0, backend="vulkan", threads=1)
+    assert result.report["backend"]["selected"].startswith("vulkan")
+    sdm.save(result.mesh, tmp_path / "py.off")
+    assert (tmp_path / "py.off").read_bytes() == (tmp_path / "cli.off").read_bytes()
+    with pytest.raises(ValueError) as error:
+        sdm.fit(files["template"], files["target"], backend="vulkan", device="no such device")
+    assert str(error.value) == cli_error("fit", files["template"], files["target"], "-o", tmp_path / "x.off",
+                                         "--backend", "vulkan", "--device", "no such device")
