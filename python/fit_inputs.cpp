@@ -59,7 +59,7 @@ cli::FitFlags fitFlags(const py::dict& options) {
     if (!option || keyword.find('-') != std::string::npos || std::count(kNotOptions.begin(), kNotOptions.end(), keyword))
       throw py::type_error("fit() got an unexpected keyword argument '" + keyword + "'");
     if (value.is_none()) continue;  // the CLI's default
-    if (option->get_type_size() == 0) {  // a flag: True sets it
+    if (option->get_expected_max() == 0) {  // a flag: True sets it
       if (!py::isinstance<py::bool_>(value)) throw py::type_error(keyword + ": expected True or False");
       if (value.cast<bool>()) args.push_back(flag);
       continue;

@@ -42,8 +42,9 @@ def test_fit_of_meshes_paths_and_specs_equals_the_cli(files, tmp_path):
     result = sdm.fit(sdm.load(files["template"]), "ellipsoid:L3", seed=3, features=features, density="uniform", **QUICK)
     sdm.save(result.mesh, tmp_path / "py.off")
     assert (tmp_path / "py.off").read_bytes() == (tmp_path / "cli.off").read_bytes()
-    from_path = sdm.fit(str(files["template"]), files["target"], seed=3, **QUICK)
+    from_path = sdm.fit(str(files["template"]), files["target"], seed=3, verbose=False, **QUICK)
     assert from_path.report["inputs"]["template"]["file"] == str(files["template"])
+    assert sdm.fit(files["template"], "ellipsoid:L2", verbose=True, **QUICK).vertices.shape == (162, 3)
 
 
 def test_point_cloud_target(files):
@@ -76,6 +77,10 @@ def test_options_are_checked():
     with pytest.raises(ValueError) as error:
         sdm.fit("sphere:L2", "sphere", method="magic")
     assert str(error.value) == cli_error("fit", "sphere:L2", "sphere", "-o", "/tmp/never.off", "--method", "magic")
+    with pytest.raises(TypeError, match="verbose: expected True or False"):
+        sdm.fit("sphere:L2", "sphere", verbose=1)
+    with pytest.raises(TypeError, match="threads: expected a value, not a bool"):
+        sdm.fit("sphere:L2", "sphere", threads=True)
     with pytest.raises(TypeError, match="template: expected a Mesh"):
         sdm.fit(42, "sphere")
 
