@@ -2,6 +2,8 @@
 # Ctrl-C, and fits on several threads at once.
 import _thread
 import json
+import os
+import signal
 import threading
 import time
 
@@ -124,6 +126,17 @@ def test_keyboard_interrupt_stops_the_fit(files):
     assert len(seen) < 5
     # The module is still usable, and a later fit gives the usual result.
     assert sdm.fit(files["template"], files["target"], seed=4, **QUICK).report["quality"]["flipped_faces"] == 0
+
+
+def test_ctrl_c_stops_a_fit_without_a_callback(files):
+    # A real SIGINT, as a terminal sends it, while the fit runs with the GIL let go.
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            sdm.fit("sphere:L4", files["target"], **QUICK)  # about 5 s to the end
+    finally:
+        timer.cancel()
 
 
 def test_a_progress_callback_error_reaches_the_caller(files):
