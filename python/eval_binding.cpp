@@ -4,20 +4,30 @@
 #include "bindings.h"
 #include "fit_inputs.h"
 #include "io/mesh_io.h"
+#include "option_ranges.h"
 #include "pipeline/eval_job.h"
 
 namespace sdm::python {
 namespace {
 
-py::dict evaluate(py::object meshArg, py::object targetArg, py::object sourceArg, std::size_t samples, std::uint64_t seed,
-                  double coverage, bool listDefects) {
+// A number checked against the CLI's range for its option, as the CLI checks the option's text.
+template <class T>
+T checkedNumber(py::handle value, const cli::NumberRange& range, const std::string& name) {
+  if (py::isinstance<py::bool_>(value) || !PyNumber_Check(value.ptr())) throw py::type_error(name + ": expected a number");
+  const std::string problem = cli::checkNumber(range, py::str(value));
+  if (!problem.empty()) throw py::value_error(name + ": " + problem);
+  return value.cast<T>();
+}
+
+py::dict evaluate(py::object meshArg, py::object targetArg, py::object sourceArg, py::object samplesArg, py::object seedArg,
+                  py::object coverageArg, bool listDefects) {
+  const auto samples = checkedNumber<std::size_t>(samplesArg, cli::ranges::kSamples, "samples");
+  const auto seed = checkedNumber<std::uint64_t>(seedArg, cli::ranges::kSeed, "seed");
+  const auto coverage = checkedNumber<double>(coverageArg, cli::ranges::kCoverage, "coverage");
   MeshInput measured = meshInput(meshArg, "mesh", false);
   MeshInput target = meshInput(targetArg, "target", true);
   std::optional<MeshInput> source;
   if (!sourceArg.is_none()) source = meshInput(sourceArg, "source", false);
-  // The CLI's ranges for these options.
-  if (samples > 100000000) throw py::value_error("samples: " + std::to_string(samples) + " is more than 100000000");
-  if (!(coverage >= 0.0 && coverage <= 1.0)) throw py::value_error("coverage: " + std::to_string(coverage) + " is not in [0, 1]");
   nlohmann::json report;
   {
     py::gil_scoped_release released;

@@ -10,8 +10,8 @@
 namespace sdm::python {
 namespace {
 
-// Keywords sdm.fit takes itself, and the CLI flags it has no use for.
-const std::vector<std::string> kNotOptions = {"progress", "help", "features", "output", "report"};
+// The CLI flags that sdm.fit has no use for: its progress is a callable.
+const std::vector<std::string> kNotOptions = {"progress", "help"};
 
 std::string flagName(const std::string& keyword) {
   std::string flag = "--" + keyword;

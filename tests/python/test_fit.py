@@ -67,13 +67,17 @@ def test_eval_equals_the_cli(files, tmp_path):
     ours = sdm.eval(result.mesh, sdm.load(files["target"]), source=files["template"], samples=2000, list_defects=True)
     assert ours == cli
     assert sdm.eval(tmp_path / "fit.off", files["target"], samples=2000)["faces"] == 320
+    with pytest.raises(ValueError, match="^coverage: "):
+        sdm.eval(result.mesh, files["target"], coverage=2)
+    with pytest.raises(ValueError, match="^samples: "):
+        sdm.eval(result.mesh, files["target"], samples=-1)
 
 
 def test_options_are_checked():
     with pytest.raises(TypeError, match="'finish_retriez'"):
         sdm.fit("sphere:L2", "sphere", finish_retriez=0)
-    with pytest.raises(TypeError, match="'output'"):
-        sdm.fit("sphere:L2", "sphere", output="x.off")
+    with pytest.raises(TypeError, match="'progress_mode'"):
+        sdm.fit("sphere:L2", "sphere", progress_mode="json")
     with pytest.raises(ValueError, match="--finish-retries"):
         sdm.fit("sphere:L2", "sphere", finish_retries=1000)
     with pytest.raises(ValueError) as error:
