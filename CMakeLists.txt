@@ -21,6 +21,28 @@ if(SDM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Python bindings (python/, `import sdm`): on by default when Python 3 with its headers and NumPy,
+# and pybind11, are there. The module is a shared object made of the same static libraries as the
+# CLI, so every object is built position-independent when it is on.
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)  # pybind11 would look for a Python of its own otherwise, and fail loudly
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(SDM_PYTHON_DEFAULT ON)
+else()
+  set(SDM_PYTHON_DEFAULT OFF)
+  message(STATUS "sdm: Python module off (needs Python 3 with its headers and NumPy, and pybind11: "
+                 "python3-dev python3-numpy pybind11-dev)")
+endif()
+option(SDM_PYTHON "Build the Python module (import sdm) into build/python" ${SDM_PYTHON_DEFAULT})
+if(SDM_PYTHON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "SDM_PYTHON needs Python 3 with its headers and NumPy, and pybind11")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(embree 3.13 REQUIRED)
@@ -48,6 +70,9 @@ add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(host)
 add_subdirectory(tools)
+if(SDM_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SDM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
