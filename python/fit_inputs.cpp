@@ -50,7 +50,7 @@ MeshInput meshInput(py::handle value, const std::string& role, bool pointsAllowe
 cli::FitFlags fitFlags(const py::dict& options) {
   cli::FitFlags flags;
   CLI::App app{"sdm fit", "sdm fit"};
-  cli::addFitFlags(&app, flags);
+  cli::addFitFlags(&app, flags, "progress: given to fit() as a callable");
   std::vector<std::string> args;
   for (const auto& [key, value] : options) {
     const std::string keyword = py::str(key);
