@@ -9,5 +9,6 @@ namespace py = pybind11;
 void bindMesh(py::module_& m);  // Mesh, load, save, primitive, point_cloud
 void bindFit(py::module_& m);   // fit, FitResult
 void bindEval(py::module_& m);  // eval
+void bindBatch(py::module_& m);  // batch
 
 }  // namespace sdm::python

@@ -47,17 +47,15 @@ MeshInput meshInput(py::handle value, const std::string& role, bool pointsAllowe
                        std::string(py::str(py::type::of(value).attr("__name__"))));
 }
 
-cli::FitFlags fitFlags(const py::dict& options) {
-  cli::FitFlags flags;
-  CLI::App app{"sdm fit", "sdm fit"};
-  cli::addFitFlags(&app, flags, "progress: given to fit() as a callable");
+void parseCliOptions(CLI::App& app, const py::dict& options, const std::vector<std::string>& notOptions,
+                     const std::string& function) {
   std::vector<std::string> args;
   for (const auto& [key, value] : options) {
     const std::string keyword = py::str(key);
     const std::string flag = flagName(keyword);
     const CLI::Option* option = app.get_option_no_throw(flag);
-    if (!option || keyword.find('-') != std::string::npos || std::count(kNotOptions.begin(), kNotOptions.end(), keyword))
-      throw py::type_error("fit() got an unexpected keyword argument '" + keyword + "'");
+    if (!option || keyword.find('-') != std::string::npos || std::count(notOptions.begin(), notOptions.end(), keyword))
+      throw py::type_error(function + "() got an unexpected keyword argument '" + keyword + "'");
     if (value.is_none()) continue;  // the CLI's default
     if (option->get_expected_max() == 0) {  // a flag: True sets it
       if (!py::isinstance<py::bool_>(value)) throw py::type_error(keyword + ": expected True or False");
@@ -74,6 +72,13 @@ cli::FitFlags fitFlags(const py::dict& options) {
   } catch (const CLI::ParseError& e) {
     throw py::value_error(e.what());
   }
+}
+
+cli::FitFlags fitFlags(const py::dict& options) {
+  cli::FitFlags flags;
+  CLI::App app{"sdm fit", "sdm fit"};
+  cli::addFitFlags(&app, flags, "progress: given to fit() as a callable");
+  parseCliOptions(app, options, kNotOptions, "fit");
   return flags;
 }
 

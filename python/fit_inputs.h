@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fit_flags.h"
 #include "mesh/mesh.h"
@@ -25,6 +26,13 @@ MeshInput meshInput(py::handle value, const std::string& role, bool pointsAllowe
 
 /// A path given as str, bytes or os.PathLike.
 std::string pathText(py::handle path);
+
+/// Parses keyword arguments as the CLI flags registered on `app` (finish_retries=0 is
+/// --finish-retries 0; None is the default; True sets a flag). Throws TypeError, naming
+/// `function`, for a name `app` does not have or that is in `notOptions`, and ValueError (the
+/// CLI's message) for a value the parser refuses.
+void parseCliOptions(CLI::App& app, const py::dict& options, const std::vector<std::string>& notOptions,
+                     const std::string& function);
 
 /// The fit options: the keyword arguments as the CLI's flags (finish_retries=0 is
 /// --finish-retries 0), checked by the CLI's own parser. Throws TypeError for a name the CLI does

@@ -1,4 +1,4 @@
-// The `sdm` Python module: meshes as NumPy arrays in and out, and the CLI's fit and eval.
+// The `sdm` Python module: meshes as NumPy arrays in and out, and the CLI's fit, eval and batch.
 // sdm's bad-input errors (InputError) are ValueError with the CLI's one-line message; other
 // failures, a Vulkan device's included, are RuntimeError.
 #include <pybind11/pybind11.h>
@@ -20,4 +20,5 @@ PYBIND11_MODULE(sdm, m) {
   sdm::python::bindMesh(m);
   sdm::python::bindFit(m);
   sdm::python::bindEval(m);
+  sdm::python::bindBatch(m);
 }
