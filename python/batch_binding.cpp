@@ -71,7 +71,8 @@ py::object batch(py::handle templateArg, py::handle targets, py::object manifest
     if (std::string(py::str(key)) == "output") throw py::type_error("batch() got an unexpected keyword argument 'output' (use output_dir)");
   cli::BatchRequest request;
   CLI::App app{"sdm batch", "sdm batch"};
-  cli::addBatchOptions(&app, request, "progress: given to batch() as a callable");
+  cli::addBatchOptions(&app, request);
+  cli::addFitFlags(&app, request.flags, "progress: given to batch() as a callable");
   py::dict options = py::dict(kwargs);
   options["output"] = outputDir.is_none() ? outputDir : py::str(pathText(outputDir));
   options["manifest"] = manifest.is_none() ? manifest : py::str(pathText(manifest));

@@ -90,9 +90,10 @@ void addBatchCommand(CLI::App& app) {
       "batch", "Fit TEMPLATE onto many targets (resumable, shardable); exit 0 all ok, 3 some items failed, 2 bad arguments");
   command->add_option("TEMPLATE", o->request.templateInput, "Template mesh file or primitive (sphere:L5, ...)");
   command->add_option("TARGET", o->request.targets, "Target files (or give --manifest)");
-  addBatchOptions(command, o->request,
-                  "Progress on stderr: auto (a line per finished item, with the time left), json (an object per item) or none");
+  addBatchOptions(command, o->request);
   command->add_option("--summarize", o->summarize, "Merge the shard summaries in DIR into DIR/summary.json and summary.txt");
+  addFitFlags(command, o->request.flags,
+              "Progress on stderr: auto (a line per finished item, with the time left), json (an object per item) or none");
   command->callback([o] {
     const int code = runBatchCommand(*o);
     if (code != 0) throw CommandExit{code};

@@ -37,7 +37,7 @@ void checkItemOutputs(std::span<const BatchItem> items, const BatchSettings& set
 
 }  // namespace
 
-void addBatchOptions(CLI::App* command, BatchRequest& r, const std::string& progressHelp) {
+void addBatchOptions(CLI::App* command, BatchRequest& r) {
   command->add_option("--manifest", r.manifest, "CSV or JSON list of items: target, and optionally name, features, seed");
   command->add_option("-o,--output", r.outputDir, "Output folder: NAME.glb and NAME.json per item, summary.json, summary.txt");
   command->add_option("--format", r.format, "Mesh format of the outputs: glb, gltf, obj, ply or off")->capture_default_str();
@@ -46,7 +46,6 @@ void addBatchOptions(CLI::App* command, BatchRequest& r, const std::string& prog
       ->check(within(ranges::kItemTimeout));
   command->add_option("--shard-index", r.shardIndex, "This process's shard (default: SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX)");
   command->add_option("--shard-count", r.shardCount, "Shards in all (default: SLURM_ARRAY_TASK_COUNT)")->check(within(ranges::kShardCount));
-  addFitFlags(command, r.flags, progressHelp);
 }
 
 void checkBatchRequest(const BatchRequest& r) {

@@ -30,9 +30,10 @@ struct BatchRun {
   std::size_t outcomes = 0;  // the items this shard ran or kept
 };
 
-/// Registers the batch's options beside the inputs (--manifest, -o, --format, --jobs,
-/// --item-timeout, --shard-index, --shard-count and the fit's), writing into `request`.
-void addBatchOptions(CLI::App* command, BatchRequest& request, const std::string& progressHelp);
+/// Registers the batch's own options beside the inputs (--manifest, -o, --format, --jobs,
+/// --item-timeout, --shard-index, --shard-count), writing into `request`; the fit's options
+/// (addFitFlags, into request.flags) come after the caller's own.
+void addBatchOptions(CLI::App* command, BatchRequest& request);
 
 /// Throws InputError (the CLI's message) for a missing template or output folder, targets and
 /// a manifest both given or neither, or a format sdm does not write.
