@@ -33,8 +33,7 @@ void requireSameTemplate(const Mesh& mesh, const std::string& path, const Mesh& 
                        ", but " + firstPath + "'s is " + faceText(first.triangles[f]) + why);
 }
 
-Mesh readFit(const std::string& path) {
-  Mesh mesh = readMesh(path);
+Mesh checkedFit(Mesh mesh, const std::string& path) {
   if (mesh.faceCount() == 0)
     throw InputError(path + ": no faces (the mesh has " + std::to_string(mesh.vertexCount()) +
                      " vertices; a fit has its template's faces)");
@@ -82,20 +81,28 @@ ManifestFits readManifest(const std::string& path) {
   return fits;
 }
 
-AverageInputs readFits(const std::vector<std::string>& files) {
+AverageInputs readFits(std::vector<FitInput> fits) {
   AverageInputs inputs;
-  inputs.positions.reserve(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    Mesh mesh = readFit(files[i]);
+  inputs.positions.reserve(fits.size());
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const std::string& label = fits[i].label;
+    Mesh mesh = checkedFit(fits[i].mesh ? std::move(*fits[i].mesh) : readMesh(label), label);
+    fits[i].mesh.reset();  // one fit's whole mesh at a time, beside the positions
     if (i == 0) {
       inputs.positions.push_back(mesh.positions);
       inputs.first = std::move(mesh);
       continue;
     }
-    requireSameTemplate(mesh, files[i], inputs.first, files.front());
+    requireSameTemplate(mesh, label, inputs.first, fits.front().label);
     inputs.positions.push_back(std::move(mesh.positions));
   }
   return inputs;
+}
+
+AverageInputs readFits(const std::vector<std::string>& files) {
+  std::vector<FitInput> fits;
+  for (const std::string& file : files) fits.push_back({file, std::nullopt});
+  return readFits(std::move(fits));
 }
 
 }  // namespace sdm::cli
