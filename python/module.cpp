@@ -1,4 +1,4 @@
-// The `sdm` Python module: meshes as NumPy arrays in and out, and the CLI's fit, eval and batch.
+// The `sdm` Python module: meshes as NumPy arrays in and out, and the CLI's fit, eval, batch and average.
 // sdm's bad-input errors (InputError) are ValueError with the CLI's one-line message; other
 // failures, a Vulkan device's included, are RuntimeError.
 #include <pybind11/pybind11.h>
@@ -21,4 +21,5 @@ PYBIND11_MODULE(sdm, m) {
   sdm::python::bindFit(m);
   sdm::python::bindEval(m);
   sdm::python::bindBatch(m);
+  sdm::python::bindAverage(m);
 }
