@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "batch_run.h"
+#include "core/tuning.h"
 #include "bindings.h"
 #include "fit_inputs.h"
 #include "mesh_arrays.h"
@@ -81,6 +82,12 @@ py::object batch(py::handle templateArg, py::handle targets, py::object manifest
   parseCliOptions(app, options, kNotOptions, "batch");
   request.templateInput = pathText(templateArg);
   request.targets = targetPaths(targets);
+  // Ctrl-C: Python's signal handlers run on this thread, which waits while the workers fit.
+  request.interrupt.check = [] {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+  request.interrupt.periodSeconds = tuning::kPythonInterruptCheckSeconds;
 
   BatchProgress sink(progress);
   const BatchListener listener = sink.listener();
@@ -104,7 +111,8 @@ void bindBatch(py::module_& m) {
         "NAME.json per item, summary.json, summary.txt), resumable and shardable. Returns the summary as a dict.\n\n"
         "template: a path or a primitive spec. targets: a list of paths or specs, or manifest: a CSV or JSON list.\n"
         "progress: a callable taking one dict per finished item (what `--progress json` prints); an exception it\n"
-        "raises is raised once the run is over. **options: the CLI's fit options in snake_case.");
+        "raises is raised once the run is over. Ctrl-C stops the running fits at their next check and raises\n"
+        "KeyboardInterrupt: the finished items stay on disk, and a rerun fits the rest. **options: the CLI's fit options in snake_case.");
 }
 
 }  // namespace sdm::python

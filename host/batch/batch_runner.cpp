@@ -3,6 +3,9 @@
 #include <signal.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -26,15 +29,21 @@ struct ItemTimedOut : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A fit's progress, heard only to stop it once its time is up.
+struct BatchStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A fit's progress, heard only to stop it: once its time is up, or once the batch is stopping.
 class DeadlineProgress final : public ProgressSink {
  public:
-  explicit DeadlineProgress(double seconds) : limited_(seconds > 0.0), seconds_(seconds) {}
+  DeadlineProgress(double seconds, const std::atomic<bool>& stopping)
+      : limited_(seconds > 0.0), seconds_(seconds), stopping_(stopping) {}
   void step(const std::string&, double, double, const char*) override { check(); }
   void done(const std::string&) override { check(); }
 
  private:
   void check() const {
+    if (stopping_.load(std::memory_order_relaxed)) throw BatchStopped("the batch is stopping");
     if (limited_ && secondsSince(started_) > seconds_) {
       char text[96];
       std::snprintf(text, sizeof text, "timed out after %.0f s (--item-timeout)", seconds_);
@@ -43,6 +52,7 @@ class DeadlineProgress final : public ProgressSink {
   }
   bool limited_;
   double seconds_;
+  const std::atomic<bool>& stopping_;
   Clock::time_point started_ = Clock::now();
 };
 
@@ -98,7 +108,7 @@ class Runner {
     request.targetInput = item.target;
     request.featuresFile = item.features;
     if (item.seed) request.options.seed = *item.seed;
-    DeadlineProgress progress(settings_.itemTimeoutSeconds);
+    DeadlineProgress progress(settings_.itemTimeoutSeconds, stopping_);
     const PreparedFit fitInputs = prepareFit(prepared_, request);
     resolveParameters(request.options, fitInputs.problem.start.size(), fitInputs.target->controlPoints().size());
     const CompletedFit fitted = completeFit(fitInputs, request.options, backend, progress);
@@ -118,9 +128,12 @@ class Runner {
     outcome.seconds = times.fitSeconds;
   }
 
-  void fitOrRecordFailure(ItemOutcome& outcome, FitBackend& backend, const std::string& backendDescription) const {
+  // False when the batch stopped the fit: the item is neither finished nor failed.
+  bool fitOrRecordFailure(ItemOutcome& outcome, FitBackend& backend, const std::string& backendDescription) const {
     try {
       fit(outcome, backend, backendDescription);
+    } catch (const BatchStopped&) {
+      return false;
     } catch (const InputError& e) {
       outcome.error = e.what();
     } catch (const ItemTimedOut& e) {
@@ -130,7 +143,11 @@ class Runner {
     } catch (const std::exception& e) {
       outcome.error = std::string("internal error: ") + e.what();
     }
+    return true;
   }
+
+  bool stopping() const { return stopping_.load(); }
+  void stop() { stopping_.store(true); }
 
   void finished(const ItemOutcome& outcome, BatchCounts& counts, std::size_t fittedBefore) {
     std::lock_guard lock(mutex_);
@@ -148,8 +165,42 @@ class Runner {
   const BatchSettings& settings_;
   const BatchListener& listener_;
   std::mutex mutex_;
+  std::atomic<bool> stopping_{false};
   Clock::time_point started_ = Clock::now();
 };
+
+// Runs work(w) for every worker w on threads of its own while this thread asks `interrupt` every
+// period; what it throws stops the runner and is rethrown once every worker has returned.
+void runWorkersAsked(std::size_t workers, const std::function<void(std::size_t)>& work, const InterruptCheck& interrupt,
+                     Runner& runner) {
+  std::mutex mutex;
+  std::condition_variable allReturned;
+  std::size_t running = workers;
+  std::vector<std::thread> threads;
+  for (std::size_t w = 0; w < workers; ++w)
+    threads.emplace_back([&, w] {
+      work(w);
+      const std::lock_guard lock(mutex);
+      if (--running == 0) allReturned.notify_one();
+    });
+  std::exception_ptr reason;
+  const auto period = std::chrono::duration<double>(interrupt.periodSeconds);
+  std::unique_lock lock(mutex);
+  while (running > 0 && !reason) {
+    lock.unlock();
+    try {
+      interrupt.check();
+    } catch (...) {
+      reason = std::current_exception();
+      runner.stop();
+    }
+    lock.lock();
+    allReturned.wait_for(lock, period, [&] { return running == 0; });
+  }
+  lock.unlock();
+  for (std::thread& t : threads) t.join();
+  if (reason) std::rethrow_exception(reason);
+}
 
 }  // namespace
 
@@ -209,14 +260,16 @@ std::vector<ItemOutcome> runBatch(const PreparedTemplate& prepared, const FitReq
   std::vector<std::string> descriptions(workerCount);
   for (std::size_t w = 0; w < workerCount && !toFit.empty(); ++w) backends[w] = makeBackend(descriptions[w]);
   std::atomic<std::size_t> next{0};
-  const auto work = [&](std::size_t w) {
-    for (std::size_t k = next++; k < toFit.size(); k = next++) {
+  const std::function<void(std::size_t)> work = [&](std::size_t w) {
+    for (std::size_t k = next++; k < toFit.size() && !runner.stopping(); k = next++) {
       ItemOutcome& outcome = outcomes[toFit[k]];
-      runner.fitOrRecordFailure(outcome, *backends[w], descriptions[w]);
-      runner.finished(outcome, counts, finishedBefore);
+      if (runner.fitOrRecordFailure(outcome, *backends[w], descriptions[w])) runner.finished(outcome, counts, finishedBefore);
     }
   };
-  if (!toFit.empty()) {
+  if (toFit.empty()) return outcomes;
+  if (settings.interrupt.check) {
+    runWorkersAsked(workerCount, work, settings.interrupt, runner);
+  } else {
     std::vector<std::thread> threads;
     for (std::size_t w = 1; w < workerCount; ++w) threads.emplace_back(work, w);
     work(0);

@@ -24,6 +24,13 @@
 
 namespace sdm {
 
+/// A question the batch asks on the thread that called runBatch, every `periodSeconds` while its
+/// fits run: whether it is to stop (Ctrl-C in Python). What `check` throws stops the batch.
+struct InterruptCheck {
+  std::function<void()> check;  // empty: the batch is not asked
+  double periodSeconds = 0.0;
+};
+
 struct BatchSettings {
   std::filesystem::path outputDir;
   std::string meshExtension = ".glb";
@@ -31,6 +38,7 @@ struct BatchSettings {
   double itemTimeoutSeconds = 0.0;  // 0: none; a fit past it stops at its next progress check
   Shard shard;
   nlohmann::json fitSettings;  // every option that moves a fit, for the items' keys
+  InterruptCheck interrupt;
 };
 
 enum class ItemStatus { Ok, Failed };
@@ -67,7 +75,9 @@ std::filesystem::path itemReportPath(const BatchSettings& settings, const BatchI
 /// Runs the items of settings.shard that are not finished already; `base` holds the options
 /// every item shares (its target, features and seed are the item's). `listener` hears of every
 /// item finished, from the threads that finish them, one at a time. Returns the shard's items in
-/// order.
+/// order. When settings.interrupt.check throws, the running fits stop at their next progress
+/// check, no further item starts, and runBatch rethrows it once every worker has stopped: the
+/// finished items' files are on disk, the unfinished ones left no file, and no summary is written.
 std::vector<ItemOutcome> runBatch(const PreparedTemplate& prepared, const FitRequest& base, std::span<const BatchItem> items,
                                   const BatchSettings& settings, const BackendMaker& makeBackend,
                                   const BatchListener& listener);

@@ -1,5 +1,9 @@
 # sdm.batch: the CLI's files and summary from Python, its progress events and its refusals.
+import _thread
 import json
+import os
+import signal
+import threading
 
 import pytest
 
@@ -78,3 +82,42 @@ def test_an_exception_in_progress_is_raised_after_the_run(targets, tmp_path):
     with pytest.raises(RuntimeError, match="stop here"):
         sdm.batch("sphere:L2", targets[:1], output_dir=tmp_path, progress=fail, **QUICK)
     assert (tmp_path / "summary.json").exists()
+
+
+def test_ctrl_c_stops_the_batch_and_a_rerun_fits_the_rest(targets, tmp_path):
+    out = tmp_path / "out"
+
+    def interrupt_after_the_first(event):
+        if event.get("item"):
+            _thread.interrupt_main()  # as Ctrl-C: the batch's waiting thread sees it at its next check
+
+    with pytest.raises(KeyboardInterrupt):
+        sdm.batch("sphere:L2", targets, output_dir=out, seed=4, jobs=1, progress=interrupt_after_the_first, **QUICK)
+    first = KINDS[0]
+    assert (out / f"{first}.glb").exists() and (out / f"{first}.json").exists()
+    assert not (out / "summary.json").exists()
+    meshes = sorted(p.name for p in out.glob("*.glb"))
+    assert len(meshes) < len(KINDS), "the batch ran to its end"
+    assert not [p.name for p in out.iterdir() if p.name.startswith(".")], "temporaries left"
+    # A rerun keeps the finished item and fits the rest, giving the files of an uninterrupted run.
+    events = []
+    summary = sdm.batch("sphere:L2", targets, output_dir=out, seed=4, jobs=1, progress=events.append, **QUICK)
+    kept = {e["item"]["name"] for e in events if e.get("item") and e["item"]["kept"]}
+    assert first in kept and len(kept) == len(meshes)
+    whole = sdm.batch("sphere:L2", targets, output_dir=tmp_path / "whole", seed=4, jobs=1, **QUICK)
+    assert summary == whole
+    for kind in KINDS:
+        assert (out / f"{kind}.glb").read_bytes() == (tmp_path / "whole" / f"{kind}.glb").read_bytes()
+
+
+def test_a_real_sigint_stops_a_batch_of_two_jobs(targets, tmp_path):
+    # A SIGINT as a terminal sends it, while two workers fit with the GIL let go.
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            sdm.batch("sphere:L4", targets, output_dir=tmp_path, jobs=2, **QUICK)  # seconds per item
+    finally:
+        timer.cancel()
+    assert not (tmp_path / "summary.json").exists()
+    assert len(list(tmp_path.glob("*.glb"))) < len(KINDS)

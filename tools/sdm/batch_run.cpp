@@ -75,6 +75,7 @@ BatchRun runBatchRequest(const BatchRequest& r, const BatchListener& listener) {
   settings.outputDir = r.outputDir;
   settings.meshExtension = "." + r.format;
   settings.itemTimeoutSeconds = r.itemTimeout;
+  settings.interrupt = r.interrupt;
   settings.shard = resolveShard(r.shardIndex, r.shardCount, environmentVariable);
   settings.fitSettings = fitSettingsJson(r.flags);
   settings.fitSettings["format"] = r.format;

@@ -22,6 +22,7 @@ struct BatchRequest {
   int jobs = 0;
   double itemTimeout = 0.0;
   std::optional<std::size_t> shardIndex, shardCount;
+  InterruptCheck interrupt;  // asked while the fits run (BatchSettings::interrupt)
 };
 
 struct BatchRun {
