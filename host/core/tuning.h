@@ -110,6 +110,9 @@ inline constexpr std::size_t kSphereMapSweepMoves = 1000000;
 /// Fewest and most full-resolution sweeps of a sphere map (sweeps).
 inline constexpr int kSphereMapMinSweeps = 20;
 inline constexpr int kSphereMapMaxSweeps = 200;
+/// Seconds between two stop checks (the fit's progress) while a fit waits for its target's sphere
+/// map, computed beside the learning: a stopped or timed-out fit ends a twentieth of a second later.
+inline constexpr double kTargetMapWaitCheckSeconds = 0.05;
 
 // ---- Start, relaxation and features ----
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <future>
 #include <optional>
 
 #include "core/errors.h"
@@ -18,6 +17,7 @@
 #include "fit/fold_free_finish.h"
 #include "fit/foldover.h"
 #include "fit/surface_untangler.h"
+#include "fit/target_map_beside.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {
@@ -284,7 +284,7 @@ bool ontoPlainSphere(const FitRun& run) {
 }
 
 // sdm's finish on a mesh target: the fold-free finish through the sphere maps.
-void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
+void finishOnMesh(FitRun& run, TargetMapBeside& targetMap) {
   const auto started = Clock::now();
   const FitOptions& options = run.options;
   std::vector<FinishFeature> finishFeatures;
@@ -305,7 +305,7 @@ void finishOnMesh(FitRun& run, std::future<TargetSphereMap>& targetMap) {
   finishOptions.coverageRepairRounds = options.finishCoverageRounds;
   finishOptions.refinePasses = options.finishRefinePasses;
   finishOptions.retries = options.finishRetries;
-  const TargetSphereMap map = targetMap.get();
+  const TargetSphereMap map = targetMap.get(run.progress);
   finishOptions.targetMap = &map;
   if (run.problem.templateMap && run.problem.templateMap->lambda == finishOptions.lambda)
     finishOptions.templateMap = run.problem.templateMap.get();
@@ -364,19 +364,15 @@ void finishOnCloud(FitRun& run) {
 }
 
 // --method sdm: the learning once, then the fold-free finish. The target's sphere map depends on
-// the target only: it is computed on a thread of its own while the learning runs (much of it is
-// sequential), in silence; with one thread asked for, it waits for the finish instead.
+// the target only: it is computed beside the learning (much of it is sequential); with one thread
+// asked for, the finish computes it.
 void runSdm(FitRun& run) {
   if (run.target.isPointCloud()) {
     learn(run, false);
     finishOnCloud(run);
     return;
   }
-  std::future<TargetSphereMap> targetMap =
-      std::async(run.options.threads == 1 ? std::launch::deferred : std::launch::async, [&target = run.target] {
-        SilentProgress silent;
-        return targetSphereMap(target, silent);
-      });
+  TargetMapBeside targetMap(run.target, run.options.threads != 1);
   // Onto a sphere the learning would only choose the turn of the template's sphere map, and every
   // turn fits a sphere as well as another: the placed template's own directions give it. With
   // features the learning places them, and with curvature density its correspondences steer the
