@@ -142,6 +142,11 @@ inline constexpr int kFeatureRounds = 20;
 
 // ---- Repairs ----
 
+/// Distance (in target mean edge lengths) a vertex may move after the flip repair's face scene was
+/// last refit before it is refit again: every crossing query's reach grows by that distance, and a
+/// refit of the scene costs less than the extra faces a reach longer than a third of an edge visits.
+inline constexpr double kSceneRefitEdges = 0.3;
+
 /// A face's badness to the repairs counts it a little bad once its normal is within acos of this
 /// (dimensionless cosine; about 84 degrees) of the target's, and at least 1 when flipped: faces
 /// should not just pass the test but pass it with room.

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "core/stopwatch.h"
+#include "core/tuning.h"
 #include "fit/star_mover.h"
 #include "geometry/self_intersection.h"
 #include "geometry/triangle_scene.h"
@@ -70,6 +71,7 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
   std::vector<FacePair> crossing = findSelfIntersections(scene);
   result.flippedBefore = flipped.size();
   result.intersectingBefore = crossing.size();
+  const float refitReach = float(tuning::kSceneRefitEdges * target.meanEdgeLength());
   for (; result.rounds < rounds && !(flipped.empty() && crossing.empty()); ++result.rounds) {
     if (progress) progress->step("flip repair", double(result.rounds) / double(rounds));
     mover.useScene(&scene, 0.0f);
@@ -92,6 +94,8 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
           (moves == RepairMoves::onSphere ? improve(mover, mesh, v) : improveOnSurface(mover, mesh, v))) {
         ++result.moves;
         for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
+        // The scene only culls the exact tests, so refitting it changes no count.
+        if (mover.movedSince() > refitReach) scene.updatePositions(current()), mover.useScene(&scene, 0.0f);
       }
     if (touched.empty()) break;
     scene.updatePositions(current());

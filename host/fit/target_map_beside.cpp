@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/tuning.h"
+#include "param/progressive_embedding.h"
 
 namespace sdm {
 namespace {
@@ -41,7 +42,7 @@ TargetSphereMap TargetMapBeside::get(ProgressSink& progress) {
   const auto period = std::chrono::duration<double>(tuning::kTargetMapWaitCheckSeconds);
   // The phase is the one the map shows when computed on the fit's thread; its share done is not
   // known here.
-  const char* phase = "sphere map";
+  const char* phase = ProgressiveOptions{}.phase;
   try {
     while (future_.wait_for(period) != std::future_status::ready) progress.step(phase, 0.0);
     progress.done(phase);

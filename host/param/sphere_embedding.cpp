@@ -165,7 +165,7 @@ SphereMap embedOnSphere(std::span<const glm::vec3> positions, std::span<const gl
   }
   map.invertedFaces = countInvertedOnSphere(map.positions, triangles);
   map.seconds = secondsSince(started);
-  progress.done("sphere map");
+  progress.done(progressive.phase);
   return map;
 }
 
