@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/stopwatch.h"
+#include "geometry/best_rotation.h"
 #include "param/spherical_atlas.h"
 
 namespace sdm {

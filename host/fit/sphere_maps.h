@@ -38,9 +38,6 @@ TargetSphereMap targetSphereMap(const TargetSurface& target, ProgressSink& progr
 TemplateSphereMap templateSphereMap(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles, double lambda,
                             ProgressSink& progress);
 
-/// The rotation R maximizing sum w_i (R a_i) . b_i (Kabsch, via SVD); `w` empty means all 1.
-glm::dmat3 bestRotation(std::span<const glm::dvec3> a, std::span<const glm::dvec3> b, std::span<const double> w = {});
-
 /// `turn` tilted by tuning::kRetryTiltDegrees about an axis drawn from (seed, attempt): another
 /// start for a retry, still close to the learned correspondences.
 glm::dmat3 tilted(const glm::dmat3& turn, std::uint64_t seed, int attempt);

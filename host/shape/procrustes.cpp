@@ -1,10 +1,10 @@
 #include "shape/procrustes.h"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <glm/geometric.hpp>
 
 #include "core/tuning.h"
+#include "geometry/best_rotation.h"
 
 namespace sdm {
 namespace {
@@ -53,22 +53,15 @@ SimilarityTransform bestFit(std::span<const glm::dvec3> from, std::span<const gl
   SimilarityTransform t;
   if (alignment == Alignment::None || from.empty()) return t;
   const glm::dvec3 cFrom = centroid(from), cTo = centroid(to);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // sum of (from - cFrom)(to - cTo)^T
-  double fromSpread = 0.0;
-  for (std::size_t v = 0; v < from.size(); ++v) {
-    const glm::dvec3 a = from[v] - cFrom, b = to[v] - cTo;
-    covariance += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::RowVector3d(b.x, b.y, b.z);
-    fromSpread += glm::dot(a, a);
+  std::vector<glm::dvec3> a(from.size()), b(to.size());
+  for (std::size_t v = 0; v < from.size(); ++v) a[v] = from[v] - cFrom, b[v] = to[v] - cTo;
+  t.rotation = bestRotation(a, b);
+  if (alignment == Alignment::Similarity) {
+    // Umeyama's scale: sum (R a) . b over sum a . a.
+    double along = 0.0, spread = 0.0;
+    for (std::size_t v = 0; v < a.size(); ++v) along += glm::dot(t.rotation * a[v], b[v]), spread += glm::dot(a[v], a[v]);
+    if (spread > 0.0) t.scale = along / spread;
   }
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  // A reflection would fit better for a mirrored shape; the sign keeps the rotation proper.
-  const double sign = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
-  const Eigen::Vector3d flip(1.0, 1.0, sign);
-  const Eigen::Matrix3d rotation = svd.matrixV() * flip.asDiagonal() * svd.matrixU().transpose();
-  for (int column = 0; column < 3; ++column)
-    for (int row = 0; row < 3; ++row) t.rotation[column][row] = rotation(row, column);  // glm is column-major
-  if (alignment == Alignment::Similarity && fromSpread > 0.0)
-    t.scale = svd.singularValues().cwiseProduct(flip).sum() / fromSpread;
   t.translation = cTo - t.scale * (t.rotation * cFrom);
   return t;
 }
