@@ -2,10 +2,10 @@
 // the mean as a Mesh and the modes, their shares and the inputs' coefficients as arrays.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
-#include <sys/resource.h>
 
 #include "average_run.h"
 #include "bindings.h"
+#include "core/peak_memory.h"
 #include "core/errors.h"
 #include "core/stopwatch.h"
 #include "fit_inputs.h"
@@ -42,14 +42,12 @@ AverageResult average(py::object fits, py::object manifest, py::object align, py
   py::dict options;
   options["align"] = align, options["modes"] = modes;
   parseCliOptions(app, options, {}, "average");
-  if (fits.is_none() == manifest.is_none())
-    throw InputError(fits.is_none() ? "sdm average: no fits given (FIT... or --manifest SUMMARY.json)"
-                                    : "sdm average: give the fits or --manifest, not both");
+  cli::checkFitsOrManifest(!fits.is_none(), !manifest.is_none());
   std::vector<cli::FitInput> inputs;
   if (manifest.is_none()) inputs = fitInputs(fits);
   else
     for (std::string& file : cli::readManifest(pathText(manifest)).files) inputs.push_back({std::move(file), std::nullopt});
-  if (inputs.empty()) throw InputError("sdm average: no fits given (FIT... or --manifest SUMMARY.json)");
+  cli::checkFitsOrManifest(!inputs.empty(), false);  // an empty list is no fits
   std::vector<std::string> labels;
   for (const cli::FitInput& input : inputs) labels.push_back(input.label);
   cli::checkModeCount(modeCount, inputs.size());
@@ -61,9 +59,7 @@ AverageResult average(py::object fits, py::object manifest, py::object align, py
     run = cli::averageFits(cli::readFits(std::move(inputs)), alignment, modeCount);
     report = cli::averageReport(nullptr, alignment, labels, run, false);  // nothing is written
     report["wall_seconds"] = secondsSince(start);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    report["peak_memory_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+    report["peak_memory_mb"] = peakMemoryMegabytes();
   }
   const ShapeModes& shapeModes = run.average.modes;
   const std::size_t k = shapeModes.modes.size(), n = run.mean.vertexCount(), count = labels.size();

@@ -1,9 +1,9 @@
 #include "pipeline/fit_run.h"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
+
+#include "core/peak_memory.h"
 
 namespace sdm {
 
@@ -38,9 +38,7 @@ nlohmann::json fitReport(const PreparedFit& prepared, const CompletedFit& fit, c
   report["quality"]["flipped_face_list"] = quality.flippedFaceList;
   report["quality"]["self_intersecting_pair_list"] = quality.selfIntersectingPairList;
   report["wall_seconds"] = times.fitSeconds;
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  report["peak_memory_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+  report["peak_memory_mb"] = peakMemoryMegabytes();
   return report;
 }
 

@@ -1,7 +1,6 @@
 // sdm average FIT... -o MEAN.glb: the vertex-by-vertex mean of fits of one template, after an
 // optional Procrustes alignment, with the first principal modes as glTF morph targets
 // (docs/average.md).
-#include <sys/resource.h>
 
 #include <iostream>
 #include <memory>
@@ -11,6 +10,7 @@
 #include "average_inputs.h"
 #include "average_run.h"
 #include "commands.h"
+#include "core/peak_memory.h"
 #include "core/errors.h"
 #include "core/stopwatch.h"
 #include "io/atomic_file.h"
@@ -51,9 +51,7 @@ void addAverageCommand(CLI::App& app) {
                       "Write a JSON report: modes, per-input coefficients and alignment");
   command->callback([o] {
     const auto start = Clock::now();
-    if (o->fits.empty() == o->manifest.empty())
-      throw InputError(o->fits.empty() ? "sdm average: no fits given (FIT... or --manifest SUMMARY.json)"
-                                       : "sdm average: give the fits or --manifest, not both");
+    checkFitsOrManifest(!o->fits.empty(), !o->manifest.empty());
     requireWritableMeshFormat(o->output);
     std::vector<std::string> files = o->fits;
     std::vector<NamedFile> inputs{{"--manifest", o->manifest}};
@@ -78,9 +76,7 @@ void addAverageCommand(CLI::App& app) {
     if (!o->report.empty()) {
       nlohmann::json report = averageReport(o->output, o->align, files, run, modesWritten);
       report["wall_seconds"] = secondsSince(start);
-      rusage usage{};
-      getrusage(RUSAGE_SELF, &usage);
-      report["peak_memory_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+      report["peak_memory_mb"] = peakMemoryMegabytes();
       AtomicOutputFile file(o->report);
       file.stream() << report.dump(2) << "\n";
       file.commit();

@@ -71,6 +71,12 @@ void addAverageOptions(CLI::App* command, std::string& align, std::size_t& modes
       ->check(within(ranges::kModes));
 }
 
+void checkFitsOrManifest(bool fitsGiven, bool manifestGiven) {
+  if (fitsGiven == manifestGiven)
+    throw InputError(fitsGiven ? "sdm average: give the fits or --manifest, not both"
+                               : "sdm average: no fits given (FIT... or --manifest SUMMARY.json)");
+}
+
 void checkModeCount(std::size_t modes, std::size_t fits) {
   if (modes > fits - 1)
     throw InputError("--modes: " + std::to_string(modes) + " asked for, but " + std::to_string(fits) +

@@ -17,6 +17,9 @@ namespace sdm::cli {
 /// Registers --align (none, rigid or similarity) and --modes on `command`.
 void addAverageOptions(CLI::App* command, std::string& align, std::size_t& modes);
 
+/// Throws InputError unless exactly one of the fits (FIT...) and a manifest is given.
+void checkFitsOrManifest(bool fitsGiven, bool manifestGiven);
+
 /// Throws InputError (the --modes message) when `modes` is more than fits - 1.
 void checkModeCount(std::size_t modes, std::size_t fits);
 

@@ -1,6 +1,5 @@
 // sdm batch TEMPLATE (TARGET... | --manifest M) -o DIR: fit one template onto many targets, so
 // that every result shares its vertex numbering; resumable and shardable (host/batch/).
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <iostream>
@@ -8,6 +7,7 @@
 #include "batch_run.h"
 #include "commands.h"
 #include "batch/batch_summary.h"
+#include "core/peak_memory.h"
 #include "core/errors.h"
 #include "core/stopwatch.h"
 
@@ -72,12 +72,10 @@ int runBatchCommand(BatchCommandOptions& o) {
   const nlohmann::json& summary = run.summary;
   const BatchSettings& settings = run.settings;
   std::cout << summaryTable(summary, settings.outputDir);
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
   const nlohmann::json& counts = summary["counts"];
   std::fprintf(stderr, "sdm batch: %zu of %zu items ok, %zu failed, in %.1f s with %d jobs; peak memory %.0f MB; %s\n",
                counts["ok"].get<std::size_t>(), counts["items"].get<std::size_t>(), counts["failed"].get<std::size_t>(),
-               secondsSince(started), std::min<int>(settings.jobs, int(run.outcomes)), double(usage.ru_maxrss) / 1024.0,
+               secondsSince(started), std::min<int>(settings.jobs, int(run.outcomes)), peakMemoryMegabytes(),
                summaryPath(settings.outputDir, settings.shard).c_str());
   return counts["failed"].get<std::size_t>() > 0 ? 3 : 0;
 }
