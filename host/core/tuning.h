@@ -142,10 +142,15 @@ inline constexpr int kFeatureRounds = 20;
 
 // ---- Repairs ----
 
-/// Distance (in target mean edge lengths) a vertex may move after the flip repair's face scene was
-/// last refit before it is refit again: every crossing query's reach grows by that distance, and a
-/// refit of the scene costs less than the extra faces a reach longer than a third of an edge visits.
-inline constexpr double kSceneRefitEdges = 0.3;
+/// Side of a cell of the repairs' crossing grid (in mean face-box extents): a query, one face's
+/// box, then meets about 2 x 2 x 2 cells of a few faces each.
+inline constexpr double kCrossingGridCellExtents = 1.0;
+/// Faces (count) moved since the crossing grid was built beyond which it is built again: every
+/// crossing query also tests the moved faces, and a rebuild costs about what 64 of them cost it.
+inline constexpr std::size_t kCrossingGridMovedFaces = 64;
+/// Cells (count) a face's box may meet before the crossing grid keeps it in the list every query
+/// visits instead: a sliver across a thin part would otherwise fill hundreds of cells.
+inline constexpr std::size_t kCrossingGridWideCells = 64;
 
 /// A face's badness to the repairs counts it a little bad once its normal is within acos of this
 /// (dimensionless cosine; about 84 degrees) of the target's, and at least 1 when flipped: faces

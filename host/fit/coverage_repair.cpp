@@ -25,17 +25,24 @@ double orientation(const dvec3& a, const dvec3& b, const dvec3& c) { return glm:
 
 // Target samples, where they lie on the target's sphere, and which template face's spherical
 // triangle holds each: the part of the target that face stands for.
+// The target's vertices (the tips of thin parts are often vertices) and random points.
+// A stream of its own: `sdm eval` samples the target with the fit's seed, and the repair must
+// not be tuned to the very points the evaluation then measures.
+std::vector<glm::vec3> coverageSamples(const TargetSurface& target, std::size_t randomCount, std::uint64_t seed) {
+  constexpr std::uint64_t kStream = 0x9e3779b97f4a7c15ull;
+  std::vector<glm::vec3> samples(target.positions().begin(), target.positions().end());
+  const auto random = sampleSurface(target.positions(), target.triangles(), randomCount, seed ^ kStream);
+  samples.insert(samples.end(), random.begin(), random.end());
+  return samples;
+}
+
+// Target samples, where they lie on the target's sphere, and which template face's spherical
+// triangle holds each: the part of the target that face stands for.
 class SampleAssignment {
  public:
   SampleAssignment(const SphericalAtlas& atlas, const TargetSurface& target, std::span<const glm::uvec3> triangles,
-                   const LiftedMesh& mesh, std::size_t randomCount, std::uint64_t seed)
-      : triangles_(triangles), mesh_(mesh), samples_(target.positions().begin(), target.positions().end()) {
-    // The target's vertices (the tips of thin parts are often vertices) and random points.
-    // A stream of its own: `sdm eval` samples the target with the fit's seed, and the repair must
-    // not be tuned to the very points the evaluation then measures.
-    constexpr std::uint64_t kStream = 0x9e3779b97f4a7c15ull;
-    const auto random = sampleSurface(target.positions(), target.triangles(), randomCount, seed ^ kStream);
-    samples_.insert(samples_.end(), random.begin(), random.end());
+                   const LiftedMesh& mesh, std::vector<glm::vec3> samples)
+      : triangles_(triangles), mesh_(mesh), samples_(std::move(samples)) {
     sphere_.resize(samples_.size());
     tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t s) {
       const TargetPoint p = target.closest(samples_[s]);
@@ -95,14 +102,20 @@ constexpr glm::vec3 kFaceBary[kFacePoints] = {{1.0f / 3, 1.0f / 3, 1.0f / 3}, {2
 
 
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
+// The corners lie on the target (they are lifted), so a point is no farther from it than from its
+// nearest corner: no search ball needs to be larger than that.
 double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, double reach,
                   double cap) {
   const double share = 0.5 * double(glm::length(glm::cross(b - a, c - a))) / kFacePoints;
   double sum = 0.0;
   for (const glm::vec3& w : kFaceBary) {
-    // Most points are near: a small ball first (Embree visits less), then the whole cap.
     const glm::vec3 p = w.x * a + w.y * b + w.z * c;
-    SurfaceHit hit = target.scene().closestPoint(p, float(4.0 * reach));
+    // Slack for a corner that rounding left just off the target; a miss falls back to the cap.
+    const float corner = std::min({glm::length(p - a), glm::length(p - b), glm::length(p - c)}) * 1.001f + 1e-30f;
+    // Most points are near: a small ball first (Embree visits less), then the whole cap.
+    const float small = std::min(float(4.0 * reach), corner);
+    SurfaceHit hit = target.scene().closestPoint(p, small);
+    if (!hit.valid && corner > small) hit = target.scene().closestPoint(p, std::min(float(cap), corner));
     if (!hit.valid) hit = target.scene().closestPoint(p, float(cap));
     const float d = hit.distance;
     if (d > float(reach)) sum += share * (std::min(double(d), cap) - reach);
@@ -236,39 +249,35 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
   const auto started = std::chrono::steady_clock::now();
   CoverageRepairResult result;
   if (options.rounds <= 0 || target.isPointCloud()) return result;
-  SampleAssignment samples(atlas, target, triangles, mesh,
-                           std::size_t(options.samplesPerFace * double(triangles.size())), options.seed);
-  result.samples = samples.points().size();
+  std::vector<glm::vec3> points = coverageSamples(target, std::size_t(options.samplesPerFace * double(triangles.size())), options.seed);
+  result.samples = points.size();
   const double reach = options.reachFraction * target.diagonal();
-  StarMover mover(atlas, topology, triangles, target, mesh);
   const double faceReach = options.faceReachFraction * target.diagonal();
-  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach);
   std::vector<glm::vec3> positions(mesh.surface.size());
   auto current = [&] {
     for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = glm::vec3(mesh.surface[v]);
     return std::span<const glm::vec3>(positions);
   };
   TriangleScene scene(current(), triangles);
-  // Which template faces stand for samples beyond the reach of the whole fit, or lie off the
-  // target themselves; `faces` are the ones to look at again.
-  std::vector<std::uint8_t> far(triangles.size(), 0);
-  auto markFar = [&](std::span<const std::uint32_t> faces) {
-    tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
-      const std::uint32_t f = faces[i];
-      const glm::uvec3 t = triangles[f];
-      far[f] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach, tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
-      for (std::uint32_t s : samples.samplesOf(f))
-        far[f] = far[f] || !scene.closestPoint(samples.point(s), float(reach)).valid;
-    });
-  };
-  auto countUncovered = [&] {
+  auto uncovered = [&](const glm::vec3& p) { return !scene.closestPoint(p, float(reach)).valid; };
+  auto countUncovered = [&](std::span<const glm::vec3> of) {
     return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, samples.points().size()), std::size_t(0),
+        tbb::blocked_range<std::size_t>(0, of.size()), std::size_t(0),
         [&](const tbb::blocked_range<std::size_t>& r, std::size_t sum) {
-          for (std::size_t s = r.begin(); s < r.end(); ++s) sum += !scene.closestPoint(samples.point(std::uint32_t(s)), float(reach)).valid;
+          for (std::size_t s = r.begin(); s < r.end(); ++s) sum += uncovered(of[s]);
           return sum;
         },
         std::plus<>());
+  };
+  // Which template faces lie off the target themselves, or stand for samples beyond the reach of
+  // the whole fit; `faces` are the ones to look at again.
+  std::vector<std::uint8_t> far(triangles.size(), 0);
+  auto markOffTarget = [&](std::span<const std::uint32_t> faces) {
+    tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
+      const glm::uvec3 t = triangles[faces[i]];
+      far[faces[i]] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach,
+                                 tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
+    });
   };
   // Faces whose corners are all fixed cannot change: not looked at.
   std::vector<std::uint32_t> movable;
@@ -276,14 +285,28 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     const glm::uvec3 t = triangles[f];
     if (fixed.empty() || !fixed[t.x] || !fixed[t.y] || !fixed[t.z]) movable.push_back(f);
   }
-  markFar(movable);
-  result.uncoveredBefore = countUncovered();
+  markOffTarget(movable);
+  result.uncoveredBefore = countUncovered(points);
+  // Nothing to repair: the samples need no place on the sphere (most of this stage's cost).
+  if (result.uncoveredBefore == 0 && std::find(far.begin(), far.end(), std::uint8_t(1)) == far.end()) {
+    result.seconds = secondsSince(started);
+    return result;
+  }
+  SampleAssignment samples(atlas, target, triangles, mesh, std::move(points));
+  auto markUncoveredSamples = [&](std::span<const std::uint32_t> faces) {
+    tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
+      for (std::uint32_t s : samples.samplesOf(faces[i])) far[faces[i]] = far[faces[i]] || uncovered(samples.point(s));
+    });
+  };
+  markUncoveredSamples(movable);
+  StarMover mover(atlas, topology, triangles, target, mesh);
+  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach);
   // A vertex that found no better place is tried again only once a neighbour has moved (its
   // star's cost depends on nothing else).
   std::vector<std::uint8_t> unsettled(mesh.sphere.size(), 1);
+  mover.countCrossings(true);
   for (; result.rounds < options.rounds; ++result.rounds) {
     if (options.progress) options.progress->step("coverage repair", double(result.rounds) / double(options.rounds));
-    mover.useScene(&scene, 0.0f);
     // The vertices of far faces and their neighbours, ascending.
     std::vector<std::uint32_t> vertices;
     for (std::uint32_t f = 0; f < triangles.size(); ++f)
@@ -309,9 +332,10 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     scene.updatePositions(current());
-    markFar(touched);
+    markOffTarget(touched);
+    markUncoveredSamples(touched);
   }
-  result.uncoveredAfter = countUncovered();
+  result.uncoveredAfter = result.moves > 0 ? countUncovered(samples.points()) : result.uncoveredBefore;
   if (options.progress && result.rounds > 0) options.progress->done("coverage repair");
   result.seconds = secondsSince(started);
   return result;

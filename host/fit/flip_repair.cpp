@@ -71,10 +71,9 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
   std::vector<FacePair> crossing = findSelfIntersections(scene);
   result.flippedBefore = flipped.size();
   result.intersectingBefore = crossing.size();
-  const float refitReach = float(tuning::kSceneRefitEdges * target.meanEdgeLength());
+  mover.countCrossings(true);
   for (; result.rounds < rounds && !(flipped.empty() && crossing.empty()); ++result.rounds) {
     if (progress) progress->step("flip repair", double(result.rounds) / double(rounds));
-    mover.useScene(&scene, 0.0f);
     // The vertices of flipped and intersecting faces and their neighbours, in ascending order
     // (deterministic).
     std::vector<std::uint32_t> faces = flipped;
@@ -94,8 +93,6 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
           (moves == RepairMoves::onSphere ? improve(mover, mesh, v) : improveOnSurface(mover, mesh, v))) {
         ++result.moves;
         for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
-        // The scene only culls the exact tests, so refitting it changes no count.
-        if (mover.movedSince() > refitReach) scene.updatePositions(current()), mover.useScene(&scene, 0.0f);
       }
     if (touched.empty()) break;
     scene.updatePositions(current());

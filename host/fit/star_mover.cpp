@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "core/tuning.h"
@@ -72,7 +73,7 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, double 
     sum += faceBadness(at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved), target_, counted);
     if (defects) defects->flipped += counted;
   }
-  if (!scene_) return sum;
+  if (!crossings_) return sum;
   for (std::uint32_t f : faces) {
     if (sum >= bound) return sum;
     const glm::uvec3 t = triangles_[f];
@@ -135,21 +136,34 @@ bool StarMover::positiveAround(std::uint32_t v, const dvec3& y) const {
 }
 
 void StarMover::moveTo(std::uint32_t v, const dvec3& y, const AtlasPoint& at) {
-  movedSince_ = std::max(movedSince_, float(glm::length(atlas_.lift(at) - mesh_.surface[v])));
   mesh_.sphere[v] = y;
   mesh_.at[v] = at;
   mesh_.surface[v] = atlas_.lift(at);
   mesh_.normal[v] = atlas_.liftNormal(at);
+  if (!crossings_) return;
+  const auto faces = topology_.faces(v);
+  movedFaces_.insert(movedFaces_.end(), faces.begin(), faces.end());
+  if (movedFaces_.size() > tuning::kCrossingGridMovedFaces) regrid();
+}
+
+void StarMover::countCrossings(bool on) {
+  crossings_ = on;
+  if (on) regrid();
+}
+
+void StarMover::regrid() {
+  gridded_.resize(mesh_.surface.size());
+  for (std::size_t u = 0; u < gridded_.size(); ++u) gridded_[u] = glm::vec3(mesh_.surface[u]);
+  grid_.build(gridded_, triangles_, float(tuning::kCrossingGridCellExtents), tuning::kCrossingGridWideCells);
+  movedFaces_.clear();
 }
 
 std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const {
-  const glm::vec3 centre = (a + b + c) / 3.0f;
-  const float radius = std::max({glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)});
   const dvec3 da(a), db(b), dc(c);
   const dvec3 low = glm::min(da, glm::min(db, dc)), high = glm::max(da, glm::max(db, dc));
   std::size_t count = 0;
   if (seenBy_.size() != triangles_.size() || ++query_ == 0) seenBy_.assign(triangles_.size(), 0), query_ = 1;
-  scene_->forEachFaceNear(centre, radius * (1.0f + 1e-4f) + movedSince_ + 1e-30f, [&](std::uint32_t g) {
+  auto test = [&](std::uint32_t g) {
     if (std::exchange(seenBy_[g], query_) == query_) return;
     const glm::uvec3 s = triangles_[g];
     bool shares = false;
@@ -161,7 +175,14 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
     const dvec3 otherLow = glm::min(d, glm::min(e, f)), otherHigh = glm::max(d, glm::max(e, f));
     if (glm::any(glm::lessThan(high, otherLow)) || glm::any(glm::lessThan(otherHigh, low))) return;
     count += trianglesIntersect(da, db, dc, d, e, f);
-  });
+  };
+  // A face that meets this one has its box overlapping this box: it is gridded where it is now,
+  // up to float rounding (the pad), or it is among the faces moved since.
+  const glm::vec3 fLow(low), fHigh(high);
+  const float pad = 1e-5f * (1.0f + std::max({std::fabs(fLow.x), std::fabs(fLow.y), std::fabs(fLow.z), std::fabs(fHigh.x),
+                                              std::fabs(fHigh.y), std::fabs(fHigh.z)}));
+  grid_.forEachFaceMeeting(fLow - pad, fHigh + pad, test);
+  for (std::uint32_t g : movedFaces_) test(g);
   return count;
 }
 

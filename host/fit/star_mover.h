@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
+#include "geometry/face_box_grid.h"
 #include "geometry/mesh_topology.h"
-#include "geometry/triangle_scene.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"
 #include "surface/target_surface.h"
@@ -31,16 +31,9 @@ class StarMover {
             const TargetSurface& target, LiftedMesh& mesh)
       : atlas_(atlas), topology_(topology), triangles_(triangles), target_(target), mesh_(mesh) {}
 
-  /// The template as it was when `scene` was last updated, for finding faces near a moved one;
-  /// `moved` bounds how far any vertex has moved since (so no near face is missed). Without a
-  /// scene, crossings are not counted.
-  void useScene(const TriangleScene* scene, float moved) {
-    scene_ = scene;
-    movedSince_ = moved;
-  }
-
-  /// How far any vertex has moved since the scene was last updated.
-  float movedSince() const { return movedSince_; }
+  /// Whether badnessAround counts crossings of other faces (off at first). Turning it on grids the
+  /// faces where they are now; the mover keeps the grid up to date as it moves vertices.
+  void countCrossings(bool on);
 
   /// What `sdm eval` would count among a star's faces: faces flipped or degenerate, and
   /// crossings of other faces.
@@ -89,8 +82,13 @@ class StarMover {
   std::span<const glm::uvec3> triangles_;
   const TargetSurface& target_;
   LiftedMesh& mesh_;
-  const TriangleScene* scene_ = nullptr;
-  float movedSince_ = 0.0f;
+  void regrid();
+
+  // Candidates for the crossing tests: the faces as gridded, and the faces moved since.
+  bool crossings_ = false;
+  FaceBoxGrid grid_;
+  std::vector<glm::vec3> gridded_;
+  std::vector<std::uint32_t> movedFaces_;
   // Per face, the query that last saw it (a query may meet one face more than once).
   mutable std::vector<std::uint32_t> seenBy_;
   mutable std::uint32_t query_ = 0;
