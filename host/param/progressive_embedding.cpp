@@ -41,7 +41,7 @@ class Embedder {
   Embedder(std::span<const glm::vec3> rest, std::span<const glm::uvec3> triangles, VertexRelaxer& relaxer,
            const ProgressiveOptions& options)
       : rest_(rest), faces_(triangles.begin(), triangles.end()), relaxer_(relaxer), options_(options),
-        sphere_(rest.size(), dvec3(0.0)), vertexFaces_(rest.size()),
+        sphere_(rest.size(), dvec3(0.0)), vertexFaces_(rest.size()), restEdges_(triangles.size()),
         level_{sphere_, faces_, vertexFaces_, [this](std::uint32_t f, dmat2& inverse, double& area) { reference(f, inverse, area); }} {}
 
   std::vector<dvec3> run(const BaseRotation& base, ProgressSink& progress) {
@@ -52,7 +52,7 @@ class Embedder {
           if (faces_[f][k] == c.removed) faces_[f][k] = c.kept;
     for (std::uint32_t f : pm.baseFaceIndices)
       for (int k = 0; k < 3; ++k) vertexFaces_[faces_[f][k]].push_back(f);
-    for (std::uint32_t f : pm.baseFaceIndices) levelArea_ += restArea(f);
+    for (std::uint32_t f : pm.baseFaceIndices) levelArea_ += restArea(f), restEdges_[f] = restEdgesOf(f);
 
     // A regular tetrahedron, mirrored if its faces come out negative, then turned by the caller.
     std::array<dvec3, 4> corners = {glm::normalize(dvec3(1, 1, 1)), glm::normalize(dvec3(1, -1, -1)),
@@ -112,13 +112,19 @@ class Embedder {
     return 0.5 * glm::length(glm::cross(dvec3(rest_[t.y] - rest_[t.x]), dvec3(rest_[t.z] - rest_[t.x])));
   }
 
-  void reference(std::uint32_t f, dmat2& inverse, double& area) const {
+  // The face's rest triangle with its current corners, in its own plane (an equilateral one of the
+  // same area for a sliver); kept per face, since every relaxation of a corner asks for it.
+  dmat2 restEdgesOf(std::uint32_t f) const {
     const glm::uvec3 t = faces_[f];
     dmat2 edges;
     double a = 0.0;
     if (!planarEdges(rest_[t.x], rest_[t.y], rest_[t.z], edges, a)) edges = equilateral(std::max(a, 1e-30));
+    return edges;
+  }
+
+  void reference(std::uint32_t f, dmat2& inverse, double& area) const {
     const double scale = std::sqrt(options_.referenceArea / std::max(levelArea_, 1e-300));
-    edges = scale * edges;
+    const dmat2 edges = scale * restEdges_[f];
     inverse = glm::inverse(edges);
     area = std::max(0.5 * (edges[0][0] * edges[1][1] - edges[1][0] * edges[0][1]), 1e-300);
   }
@@ -132,10 +138,12 @@ class Embedder {
       std::erase(vertexFaces_[v], f);
       vertexFaces_[u].push_back(f);
       levelArea_ += restArea(f);
+      restEdges_[f] = restEdgesOf(f);
     }
     for (std::uint32_t f : c.deletedFaces) {
       for (int k = 0; k < 3; ++k) vertexFaces_[faces_[f][k]].push_back(f);
       levelArea_ += restArea(f);
+      restEdges_[f] = restEdgesOf(f);
     }
     place(u, v);
     relaxer_.placed(u, v, level_);
@@ -202,6 +210,7 @@ class Embedder {
   const ProgressiveOptions& options_;
   std::vector<dvec3> sphere_;
   std::vector<std::vector<std::uint32_t>> vertexFaces_;
+  std::vector<dmat2> restEdges_;  // per alive face, restEdgesOf(face)
   double levelArea_ = 0.0;
   EmbeddingLevel level_;
   std::vector<int> colour_;
