@@ -112,10 +112,10 @@ double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, co
     const glm::vec3 p = w.x * a + w.y * b + w.z * c;
     // Slack for a corner that rounding left just off the target; a miss falls back to the cap.
     const float corner = std::min({glm::length(p - a), glm::length(p - b), glm::length(p - c)}) * 1.001f + 1e-30f;
-    // Most points are near: a small ball first (Embree visits less), then the whole cap.
-    const float small = std::min(float(4.0 * reach), corner);
-    SurfaceHit hit = target.scene().closestPoint(p, small);
-    if (!hit.valid && corner > small) hit = target.scene().closestPoint(p, std::min(float(cap), corner));
+    // Most points are within the reach, where the distance does not matter: any face that near
+    // ends the search.
+    if (target.scene().anyCloserThan(p, float(reach))) continue;
+    SurfaceHit hit = target.scene().closestPoint(p, std::min(float(cap), corner));
     if (!hit.valid) hit = target.scene().closestPoint(p, float(cap));
     const float d = hit.distance;
     if (d > float(reach)) sum += share * (std::min(double(d), cap) - reach);
@@ -259,7 +259,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     return std::span<const glm::vec3>(positions);
   };
   TriangleScene scene(current(), triangles);
-  auto uncovered = [&](const glm::vec3& p) { return !scene.closestPoint(p, float(reach)).valid; };
+  auto uncovered = [&](const glm::vec3& p) { return !scene.anyCloserThan(p, float(reach)); };
   auto countUncovered = [&](std::span<const glm::vec3> of) {
     return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, of.size()), std::size_t(0),

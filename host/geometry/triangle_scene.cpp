@@ -62,6 +62,23 @@ bool footInsideCallback(RTCPointQueryFunctionArguments* args) {
   });
 }
 
+struct AnyState {
+  const TriangleScene* scene;
+  glm::vec3 query;
+  bool found = false;
+};
+
+bool anyCloserCallback(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<AnyState*>(args->userPtr);
+  const glm::uvec3 t = state->scene->triangles()[args->primID];
+  const auto p = state->scene->positions();
+  const float distance = std::sqrt(closestPointOnTriangle(state->query, p[t.x], p[t.y], p[t.z]).distanceSquared);
+  if (!(distance < args->query->radius)) return false;
+  state->found = true;
+  args->query->radius = 0.0f;  // found: nothing else needs a visit
+  return true;
+}
+
 struct NearState {
   const std::function<void(std::uint32_t)>* visit;
 };
@@ -112,6 +129,15 @@ SurfaceHit TriangleScene::closestPoint(const glm::vec3& query, float maxDistance
   PointQueryState state{this, query, {}};
   rtcPointQuery(scene_, &pointQuery, &context, closestPointCallback, &state);
   return state.best;
+}
+
+bool TriangleScene::anyCloserThan(const glm::vec3& query, float radius) const {
+  RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, radius};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  AnyState state{this, query};
+  rtcPointQuery(scene_, &pointQuery, &context, anyCloserCallback, &state);
+  return state.found;
 }
 
 SurfaceHit TriangleScene::nearestFootInside(const glm::vec3& query, float maxDistance) const {

@@ -26,6 +26,10 @@ class TriangleScene {
   SurfaceHit closestPoint(const glm::vec3& query,
                           float maxDistance = std::numeric_limits<float>::infinity()) const;
 
+  /// Whether some face lies closer than `radius` to query: closestPoint(query, radius).valid, but
+  /// the search stops at the first such face.
+  bool anyCloserThan(const glm::vec3& query, float radius) const;
+
   /// Among faces whose plane's perpendicular foot from `query` lies inside the face, the one with
   /// the smallest distance (eq. 3's corresponding face), within maxDistance.
   SurfaceHit nearestFootInside(const glm::vec3& query, float maxDistance) const;
