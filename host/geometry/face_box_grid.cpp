@@ -22,8 +22,11 @@ void FaceBoxGrid::build(std::span<const glm::vec3> positions, std::span<const gl
     const glm::vec3 a = positions[triangles[f].x], b = positions[triangles[f].y], c = positions[triangles[f].z];
     low[f] = glm::min(a, glm::min(b, c));
     high[f] = glm::max(a, glm::max(b, c));
-    const glm::vec3 side = high[f] - low[f];
-    if (!(std::isfinite(side.x) && std::isfinite(side.y) && std::isfinite(side.z))) continue;
+    // min and max pass a NaN by: the corners themselves are asked.
+    const glm::vec3 sum = a + b + c, side = high[f] - low[f];
+    if (!(std::isfinite(sum.x) && std::isfinite(sum.y) && std::isfinite(sum.z) && std::isfinite(side.x) &&
+          std::isfinite(side.y) && std::isfinite(side.z)))
+      continue;
     finite[f] = 1;
     all0 = glm::min(all0, low[f]);
     all1 = glm::max(all1, high[f]);
