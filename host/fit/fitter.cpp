@@ -305,6 +305,7 @@ void finishOnMesh(FitRun& run, TargetMapBeside& targetMap) {
   finishOptions.coverageRepairRounds = options.finishCoverageRounds;
   finishOptions.refinePasses = options.finishRefinePasses;
   finishOptions.retries = options.finishRetries;
+  finishOptions.retriesSideBySide = options.threads != 1;
   const TargetSphereMap map = targetMap.get(run.progress);
   finishOptions.targetMap = &map;
   if (run.problem.templateMap && run.problem.templateMap->lambda == finishOptions.lambda)

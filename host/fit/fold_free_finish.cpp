@@ -2,6 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <utility>
 
 #include "core/stopwatch.h"
@@ -21,6 +26,29 @@ struct AttemptOutcome {
   FinishAttempt stages;
 };
 
+// Progress of attempts run side by side: one at a time into the fit's sink; an attempt whose
+// result is no longer needed is stopped at its next step.
+class SharedProgress final : public ProgressSink {
+ public:
+  struct Dropped {};
+  SharedProgress(ProgressSink& sink, std::mutex& lock, const std::atomic<bool>* drop = nullptr)
+      : sink_(sink), lock_(lock), drop_(drop) {}
+  void step(const std::string& phase, double fraction, double rate, const char* unit) override {
+    if (drop_ && drop_->load()) throw Dropped{};
+    const std::lock_guard<std::mutex> hold(lock_);
+    sink_.step(phase, fraction, rate, unit);
+  }
+  void done(const std::string& phase) override {
+    const std::lock_guard<std::mutex> hold(lock_);
+    sink_.done(phase);
+  }
+
+ private:
+  ProgressSink& sink_;
+  std::mutex& lock_;
+  const std::atomic<bool>* drop_;
+};
+
 // One attempt, every stage from the turn on.
 AttemptOutcome attemptFrom(const FinishProblem& problem, const TemplateSphereMap& templateMap, const glm::dmat3& turn,
                            const Correspondences& correspondences, const SphereLearningInputs& learning,
@@ -34,6 +62,40 @@ AttemptOutcome attemptFrom(const FinishProblem& problem, const TemplateSphereMap
   s.repairs = repairLifted(problem, s.features.pinned, out.mesh, progress);
   progress.done("relaxing");
   return out;
+}
+
+// Attempts `first` and `second` (by their turns) side by side. The second is what a retry after
+// the first would compute; it is dropped (nullopt) when the first leaves no bad face.
+std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
+    const FinishProblem& problem, const TemplateSphereMap& templateMap, const glm::dmat3& first, const glm::dmat3& second,
+    const Correspondences& correspondences, const SphereLearningInputs& learning, ProgressSink& progress) {
+  std::mutex lock;
+  std::atomic<bool> dropSecond{false};
+  std::optional<AttemptOutcome> later;
+  std::exception_ptr laterError;
+  std::thread beside([&] {
+    SharedProgress sink(progress, lock, &dropSecond);
+    try {
+      later = attemptFrom(problem, templateMap, second, correspondences, learning, sink);
+    } catch (const SharedProgress::Dropped&) {
+    } catch (...) {
+      laterError = std::current_exception();
+    }
+  });
+  SharedProgress sink(progress, lock);
+  std::optional<AttemptOutcome> now;
+  try {
+    now = attemptFrom(problem, templateMap, first, correspondences, learning, sink);
+  } catch (...) {
+    dropSecond = true;
+    beside.join();
+    throw;
+  }
+  if (now->stages.repairs.badFaces() == 0) dropSecond = true;
+  beside.join();
+  if (dropSecond) return {std::move(*now), std::nullopt};
+  if (laterError) std::rethrow_exception(laterError);
+  return {std::move(*now), std::move(later)};
 }
 
 }  // namespace
@@ -74,10 +136,21 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   // attempt with the fewest is kept (which faces are left turns on small differences).
   AttemptOutcome best = attemptFrom(problem, own, turn, correspondences, learning, progress);
   report.badFacesPerAttempt = {best.stages.repairs.badFaces()};
-  for (int k = 1; k <= options.retries && best.stages.repairs.badFaces() > 0; ++k) {
-    AttemptOutcome next = attemptFrom(problem, own, tilted(turn, options.seed, k), correspondences, learning, progress);
+  auto consider = [&](AttemptOutcome&& next) {
     report.badFacesPerAttempt.push_back(next.stages.repairs.badFaces());
     if (next.stages.repairs.badFaces() < best.stages.repairs.badFaces()) best = std::move(next);
+  };
+  for (int k = 1; k <= options.retries && best.stages.repairs.badFaces() > 0;) {
+    if (options.retriesSideBySide && k < options.retries) {
+      auto [next, after] = twoAttempts(problem, own, tilted(turn, options.seed, k), tilted(turn, options.seed, k + 1),
+                                       correspondences, learning, progress);
+      consider(std::move(next));
+      if (after) consider(std::move(*after));
+      k += 2;
+    } else {
+      consider(attemptFrom(problem, own, tilted(turn, options.seed, k), correspondences, learning, progress));
+      ++k;
+    }
   }
   report.chosen = std::move(best.stages);
 

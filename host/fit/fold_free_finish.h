@@ -49,6 +49,9 @@ struct FinishOptions {
   const TargetSphereMap* targetMap = nullptr;  // computed by the finish when not given
   const TemplateSphereMap* templateMap = nullptr;  // for `lambda`; computed by the finish when not given
   int retries = tuning::kFinishRetries;
+  /// Two retries at a time on threads of their own, the second dropped if the first is fold-free:
+  /// the same result as one after the other (the repairs use about one core each).
+  bool retriesSideBySide = false;
 };
 
 struct FinishResult {

@@ -128,3 +128,27 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   REQUIRE(once.outcome.finish->badFacesPerAttempt.size() == 1);
   CHECK(once.outcome.finish->badFacesPerAttempt[0] == bad.front());
 }
+
+TEST_CASE("retries run side by side give the result of retries run one after the other", "[fit][repair]") {
+  // Every attempt onto a target that passes through itself leaves bad faces, so all three run and
+  // the second and third are the pair run side by side.
+  const std::string target = piercedSphere();
+  FitOptions options;
+  options.seed = 3;
+  options.finishRetries = 2;
+  options.finishRefinePasses = 0;
+  options.finishCoverageRounds = 0;
+  options.threads = 1;  // one after the other
+  const test::FitRun sequential = test::runFitJob("sphere:L2", target, options);
+  options.threads = 2;  // side by side
+  const test::FitRun sideBySide = test::runFitJob("sphere:L2", target, options);
+  REQUIRE(sequential.outcome.finish);
+  REQUIRE(sideBySide.outcome.finish);
+  REQUIRE(sequential.outcome.finish->badFacesPerAttempt.size() == 3);
+  CHECK(sideBySide.outcome.finish->badFacesPerAttempt == sequential.outcome.finish->badFacesPerAttempt);
+  REQUIRE(sideBySide.outcome.positions.size() == sequential.outcome.positions.size());
+  std::size_t different = 0;
+  for (std::size_t v = 0; v < sequential.outcome.positions.size(); ++v)
+    different += sideBySide.outcome.positions[v] != sequential.outcome.positions[v];
+  CHECK(different == 0);
+}
