@@ -145,9 +145,12 @@ inline constexpr int kFeatureRounds = 20;
 /// Side of a cell of the repairs' crossing grid (in mean face-box extents): a query, one face's
 /// box, then meets about 2 x 2 x 2 cells of a few faces each.
 inline constexpr double kCrossingGridCellExtents = 1.0;
-/// Faces (count) moved since the crossing grid was built beyond which it is built again: every
-/// crossing query also tests the moved faces, and a rebuild costs about what 64 of them cost it.
-inline constexpr std::size_t kCrossingGridMovedFaces = 64;
+/// Faces moved since the crossing grid was built beyond which it is built again, per square root
+/// of the mesh's face count (dimensionless): every crossing query also tests the moved faces, and
+/// a rebuild costs in proportion to all faces, so the cheapest interval grows with their root.
+inline constexpr double kCrossingGridMovedFacesPerRoot = 0.5;
+/// At least this many moved faces (count) between rebuilds, for small meshes.
+inline constexpr std::size_t kCrossingGridMinMovedFaces = 32;
 /// Cells (count) a face's box may meet before the crossing grid keeps it in the list every query
 /// visits instead: a sliver across a thin part would otherwise fill hundreds of cells.
 inline constexpr std::size_t kCrossingGridWideCells = 64;

@@ -143,7 +143,9 @@ void StarMover::moveTo(std::uint32_t v, const dvec3& y, const AtlasPoint& at) {
   if (!crossings_) return;
   const auto faces = topology_.faces(v);
   movedFaces_.insert(movedFaces_.end(), faces.begin(), faces.end());
-  if (movedFaces_.size() > tuning::kCrossingGridMovedFaces) regrid();
+  const std::size_t regridAfter = std::max(tuning::kCrossingGridMinMovedFaces,
+                                           std::size_t(tuning::kCrossingGridMovedFacesPerRoot * std::sqrt(double(triangles_.size()))));
+  if (movedFaces_.size() > regridAfter) regrid();
 }
 
 void StarMover::countCrossings(bool on) {
