@@ -110,11 +110,11 @@ double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, co
   double sum = 0.0;
   for (const glm::vec3& w : kFaceBary) {
     const glm::vec3 p = w.x * a + w.y * b + w.z * c;
-    // Slack for a corner that rounding left just off the target; a miss falls back to the cap.
-    const float corner = std::min({glm::length(p - a), glm::length(p - b), glm::length(p - c)}) * 1.001f + 1e-30f;
     // Most points are within the reach, where the distance does not matter: any face that near
     // ends the search.
     if (target.scene().anyCloserThan(p, float(reach))) continue;
+    // Slack for a corner that rounding left just off the target; a miss falls back to the cap.
+    const float corner = std::min({glm::length(p - a), glm::length(p - b), glm::length(p - c)}) * 1.001f + 1e-30f;
     SurfaceHit hit = target.scene().closestPoint(p, std::min(float(cap), corner));
     if (!hit.valid) hit = target.scene().closestPoint(p, float(cap));
     const float d = hit.distance;
