@@ -5,9 +5,11 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/stopwatch.h"
 #include "core/tuning.h"
@@ -101,22 +103,54 @@ constexpr glm::vec3 kFaceBary[kFacePoints] = {{1.0f / 3, 1.0f / 3, 1.0f / 3}, {2
                                               {1.0f / 6, 2.0f / 3, 1.0f / 6}, {1.0f / 6, 1.0f / 6, 2.0f / 3}};
 
 
+// A face of the lifted mesh: its corners, the target faces they lie on, and per face point the
+// target face last found nearest to it (updated by faceExcess; kNoFace before the first search).
+constexpr std::uint32_t kNoFace = std::numeric_limits<std::uint32_t>::max();
+struct LiftedFace {
+  glm::vec3 corner[3];
+  std::uint32_t targetFace[3];
+  std::uint32_t* lastNearest;  // kFacePoints entries
+};
+
+// The least distance from p to a few target faces likely near it: the one last found nearest to
+// this face point, and those under the face's corners. An upper bound of p's distance to the
+// target that needs no search.
+float distanceToLikelyFaces(const glm::vec3& p, const LiftedFace& face, std::uint32_t lastNearest, const TargetSurface& target) {
+  const auto positions = target.positions();
+  float best = std::numeric_limits<float>::infinity();
+  auto to = [&](std::uint32_t f) {
+    const glm::uvec3 t = target.triangles()[f];
+    best = std::min(best, closestPointOnTriangle(p, positions[t.x], positions[t.y], positions[t.z]).distanceSquared);
+  };
+  if (lastNearest != kNoFace) to(lastNearest);
+  for (int k = 0; k < 3; ++k)
+    if (face.targetFace[k] != lastNearest && (k == 0 || face.targetFace[k] != face.targetFace[0]) &&
+        (k < 2 || face.targetFace[2] != face.targetFace[1]))
+      to(face.targetFace[k]);
+  return std::sqrt(best);
+}
+
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
-// The corners lie on the target (they are lifted), so a point is no farther from it than from its
-// nearest corner: no search ball needs to be larger than that.
-double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, double reach,
-                  double cap) {
+// The corners lie on the target (they are lifted), so a point is no farther from it than from the
+// target faces under its corners: those are tried first, and bound the search ball.
+double faceExcess(const LiftedFace& face, const TargetSurface& target, double reach, double cap) {
+  const glm::vec3 &a = face.corner[0], &b = face.corner[1], &c = face.corner[2];
   const double share = 0.5 * double(glm::length(glm::cross(b - a, c - a))) / kFacePoints;
   double sum = 0.0;
-  for (const glm::vec3& w : kFaceBary) {
+  for (int k = 0; k < kFacePoints; ++k) {
+    const glm::vec3& w = kFaceBary[k];
     const glm::vec3 p = w.x * a + w.y * b + w.z * c;
     // Most points are within the reach, where the distance does not matter: any face that near
-    // ends the search.
-    if (target.scene().anyCloserThan(p, float(reach))) continue;
-    // Slack for a corner that rounding left just off the target; a miss falls back to the cap.
-    const float corner = std::min({glm::length(p - a), glm::length(p - b), glm::length(p - c)}) * 1.001f + 1e-30f;
-    SurfaceHit hit = target.scene().closestPoint(p, std::min(float(cap), corner));
+    // ends the search (the likely faces are tried before any search).
+    // Candidates of one star are measured side by side: the memo is read and written relaxed (any
+    // entry is only a hint, and the result does not depend on it).
+    std::atomic_ref<std::uint32_t> lastNearest(face.lastNearest[k]);
+    const float likely = distanceToLikelyFaces(p, face, lastNearest.load(std::memory_order_relaxed), target);
+    if (likely < float(reach)) continue;
+    // Slack for rounding in the search's ball test; a miss falls back to the cap.
+    SurfaceHit hit = target.scene().closestUnlessCloserThan(p, float(reach), std::min(float(cap), likely * 1.001f));
     if (!hit.valid) hit = target.scene().closestPoint(p, float(cap));
+    if (hit.valid) lastNearest.store(hit.face, std::memory_order_relaxed);
     const float d = hit.distance;
     if (d > float(reach)) sum += share * (std::min(double(d), cap) - reach);
   }
@@ -130,8 +164,9 @@ double faceExcess(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, co
 class StarCoverage {
  public:
   StarCoverage(const SampleAssignment& samples, const TargetSurface& target, const MeshTopology& topology,
-               std::span<const glm::uvec3> triangles, const LiftedMesh& mesh, double reach, double faceReach)
-      : samples_(samples), target_(target), topology_(topology), triangles_(triangles), mesh_(mesh), reach_(reach),
+               std::span<const glm::uvec3> triangles, const LiftedMesh& mesh, double reach, double faceReach,
+               std::span<std::uint32_t> lastNearest)
+      : samples_(samples), target_(target), topology_(topology), triangles_(triangles), mesh_(mesh), lastNearest_(lastNearest), reach_(reach),
         faceReach_(faceReach), cap_(tuning::kCoverageDistanceCapShare * target.diagonal()),
         sampleArea_(double(target.area()) / double(std::max<std::size_t>(samples.points().size(), 1))) {}
 
@@ -145,13 +180,19 @@ class StarCoverage {
   }
   std::span<const std::uint32_t> samples() const { return star_; }
 
-  double cost(const glm::vec3& moved, double bound = std::numeric_limits<double>::infinity()) const {
+  /// The star's cost with v at `moved`, which lies on target face `movedOn`; stops at `bound`.
+  double cost(const glm::vec3& moved, std::uint32_t movedOn, double bound = std::numeric_limits<double>::infinity()) const {
     const auto faces = topology_.faces(v_);
     double sum = 0.0;
     for (std::uint32_t f : faces) {
-      const glm::uvec3 t = triangles_[f];
-      if ((sum += faceExcess(corner(t.x, moved), corner(t.y, moved), corner(t.z, moved), target_, faceReach_, cap_)) >= bound)
-        return sum;
+      LiftedFace face;
+      face.lastNearest = &lastNearest_[kFacePoints * std::size_t(f)];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t u = triangles_[f][k];
+        face.corner[k] = corner(u, moved);
+        face.targetFace[k] = u == v_ ? movedOn : mesh_.at[u].face;
+      }
+      if ((sum += faceExcess(face, target_, faceReach_, cap_)) >= bound) return sum;
     }
     const float reach2 = float(reach_ * reach_);
     const auto squaredTo = [&](const glm::vec3& p, std::uint32_t f) {
@@ -186,6 +227,7 @@ class StarCoverage {
   const MeshTopology& topology_;
   std::span<const glm::uvec3> triangles_;
   const LiftedMesh& mesh_;
+  std::span<std::uint32_t> lastNearest_;  // LiftedFace::lastNearest of every face
   double reach_, faceReach_, cap_, sampleArea_;
   std::uint32_t v_ = 0;
   std::vector<std::uint32_t> star_;
@@ -212,20 +254,26 @@ bool improve(StarMover& mover, StarCoverage& coverage, SampleAssignment& samples
              const MeshTopology& topology, std::uint32_t v) {
   coverage.gather(v);
   const glm::vec3 here(mesh.surface[v]);
-  const double current = coverage.cost(here);
+  const double current = coverage.cost(here, mesh.at[v].face);
   if (current <= 0.0) return false;
   struct Trial {
     double cost;
     dvec3 sphere;
     AtlasPoint at;
   };
-  std::vector<Trial> trials;
-  for (const dvec3& y : candidatesFor(mover, coverage, samples, mesh, v)) {
-    if (!mover.positiveAround(v, y)) continue;
+  // Each candidate is measured on its own (they read the mesh as it is), side by side.
+  const std::vector<dvec3> candidates = candidatesFor(mover, coverage, samples, mesh, v);
+  std::vector<std::optional<Trial>> measured(candidates.size());
+  tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t i) {
+    const dvec3& y = candidates[i];
+    if (!mover.positiveAround(v, y)) return;
     const AtlasPoint at = mover.locate(v, y);
-    const double cost = coverage.cost(mover.lift(at), current);
-    if (cost < current * (1.0 - 1e-6)) trials.push_back({cost, y, at});
-  }
+    const double cost = coverage.cost(mover.lift(at), at.face, current);
+    if (cost < current * (1.0 - 1e-6)) measured[i] = Trial{cost, y, at};
+  });
+  std::vector<Trial> trials;
+  for (const std::optional<Trial>& trial : measured)
+    if (trial) trials.push_back(*trial);
   if (trials.empty()) return false;
   std::stable_sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.cost < b.cost; });
   // No worse in the flip repair's measure, and no face more that `sdm eval` counts.
@@ -272,11 +320,14 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
   // Which template faces lie off the target themselves, or stand for samples beyond the reach of
   // the whole fit; `faces` are the ones to look at again.
   std::vector<std::uint8_t> far(triangles.size(), 0);
+  std::vector<std::uint32_t> lastNearest(kFacePoints * triangles.size(), kNoFace);
   auto markOffTarget = [&](std::span<const std::uint32_t> faces) {
     tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
       const glm::uvec3 t = triangles[faces[i]];
-      far[faces[i]] = faceExcess(positions[t.x], positions[t.y], positions[t.z], target, faceReach,
-                                 tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
+      const LiftedFace face{{positions[t.x], positions[t.y], positions[t.z]},
+                            {mesh.at[t.x].face, mesh.at[t.y].face, mesh.at[t.z].face},
+                            &lastNearest[kFacePoints * std::size_t(faces[i])]};
+      far[faces[i]] = faceExcess(face, target, faceReach, tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
     });
   };
   // Faces whose corners are all fixed cannot change: not looked at.
@@ -300,7 +351,7 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
   };
   markUncoveredSamples(movable);
   StarMover mover(atlas, topology, triangles, target, mesh);
-  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach);
+  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach, lastNearest);
   // A vertex that found no better place is tried again only once a neighbour has moved (its
   // star's cost depends on nothing else).
   std::vector<std::uint8_t> unsettled(mesh.sphere.size(), 1);

@@ -17,8 +17,7 @@ struct PointQueryState {
 };
 
 template <typename Score>
-bool visitFace(RTCPointQueryFunctionArguments* args, Score score) {
-  auto* state = static_cast<PointQueryState*>(args->userPtr);
+bool visitFace(RTCPointQueryFunctionArguments* args, PointQueryState* state, Score score) {
   const std::uint32_t face = args->primID;
   const glm::uvec3 t = state->scene->triangles()[face];
   const auto p = state->scene->positions();
@@ -32,8 +31,8 @@ bool visitFace(RTCPointQueryFunctionArguments* args, Score score) {
   return true;
 }
 
-bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
-  return visitFace(args, [](const glm::vec3& q, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, SurfaceHit& hit) {
+bool visitClosest(RTCPointQueryFunctionArguments* args, PointQueryState* state) {
+  return visitFace(args, state, [](const glm::vec3& q, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, SurfaceHit& hit) {
     const ClosestOnTriangle closest = closestPointOnTriangle(q, a, b, c);
     hit.point = closest.point;
     hit.bary = closest.bary;
@@ -42,8 +41,12 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   });
 }
 
+bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
+  return visitClosest(args, static_cast<PointQueryState*>(args->userPtr));
+}
+
 bool footInsideCallback(RTCPointQueryFunctionArguments* args) {
-  return visitFace(args, [](const glm::vec3& q, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, SurfaceHit& hit) {
+  return visitFace(args, static_cast<PointQueryState*>(args->userPtr), [](const glm::vec3& q, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, SurfaceHit& hit) {
     const glm::vec3 n = triangleAreaVector(a, b, c);
     const float n2 = glm::dot(n, n);
     if (!(n2 > 0.0f)) return false;
@@ -77,6 +80,18 @@ bool anyCloserCallback(RTCPointQueryFunctionArguments* args) {
   state->found = true;
   args->query->radius = 0.0f;  // found: nothing else needs a visit
   return true;
+}
+
+struct UnlessState {
+  PointQueryState closest;
+  float near;
+};
+
+bool closestUnlessCallback(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<UnlessState*>(args->userPtr);
+  const bool closer = visitClosest(args, &state->closest);
+  if (closer && state->closest.best.distance < state->near) args->query->radius = 0.0f;  // near enough: done
+  return closer;
 }
 
 struct NearState {
@@ -138,6 +153,15 @@ bool TriangleScene::anyCloserThan(const glm::vec3& query, float radius) const {
   AnyState state{this, query};
   rtcPointQuery(scene_, &pointQuery, &context, anyCloserCallback, &state);
   return state.found;
+}
+
+SurfaceHit TriangleScene::closestUnlessCloserThan(const glm::vec3& query, float near, float maxDistance) const {
+  RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  UnlessState state{{this, query, {}}, near};
+  rtcPointQuery(scene_, &pointQuery, &context, closestUnlessCallback, &state);
+  return state.closest.best;
 }
 
 SurfaceHit TriangleScene::nearestFootInside(const glm::vec3& query, float maxDistance) const {

@@ -30,6 +30,11 @@ class TriangleScene {
   /// the search stops at the first such face.
   bool anyCloserThan(const glm::vec3& query, float radius) const;
 
+  /// closestPoint(query, maxDistance), except that the search stops at the first face found closer
+  /// than `near`: a hit with distance < near is that face's, not necessarily the closest. One
+  /// search in place of anyCloserThan(query, near) followed by closestPoint.
+  SurfaceHit closestUnlessCloserThan(const glm::vec3& query, float near, float maxDistance) const;
+
   /// Among faces whose plane's perpendicular foot from `query` lies inside the face, the one with
   /// the smallest distance (eq. 3's corresponding face), within maxDistance.
   SurfaceHit nearestFootInside(const glm::vec3& query, float maxDistance) const;
