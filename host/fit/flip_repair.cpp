@@ -1,5 +1,7 @@
 #include "fit/flip_repair.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
 
@@ -14,22 +16,26 @@ namespace {
 
 using glm::dvec3;
 
-// Tries the star's candidate points; keeps the best one that lowers the badness of v's faces and
-// keeps them positive on the sphere.
+// Tries the star's candidate points; keeps the first of the best that lowers the badness of v's
+// faces and keeps them positive on the sphere. The candidates are measured side by side, each
+// against the badness now (below it, the measure is exact), and then compared in their order.
 bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
   const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]));
   if (current <= 0.0) return false;
+  const std::vector<dvec3> candidates = mover.starCandidates(v);
+  std::vector<double> badness(candidates.size(), current);
+  std::vector<AtlasPoint> at(candidates.size());
+  tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t i) {
+    if (!mover.positiveAround(v, candidates[i])) return;
+    at[i] = mover.locate(v, candidates[i]);
+    badness[i] = mover.badnessAround(v, mover.lift(at[i]), current);
+  });
   double best = current;
-  dvec3 bestSphere = mesh.sphere[v];
-  AtlasPoint bestAt = mesh.at[v];
-  for (const dvec3& y : mover.starCandidates(v)) {
-    if (!mover.positiveAround(v, y)) continue;
-    const AtlasPoint at = mover.locate(v, y);
-    const double badness = mover.badnessAround(v, mover.lift(at), best);
-    if (badness < best - 1e-9) best = badness, bestSphere = y, bestAt = at;
-  }
-  if (best >= current) return false;
-  mover.moveTo(v, bestSphere, bestAt);
+  std::size_t chosen = candidates.size();
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (badness[i] < best - 1e-9) best = badness[i], chosen = i;
+  if (chosen == candidates.size()) return false;
+  mover.moveTo(v, candidates[chosen], at[chosen]);
   return true;
 }
 

@@ -164,9 +164,10 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
   const dvec3 da(a), db(b), dc(c);
   const dvec3 low = glm::min(da, glm::min(db, dc)), high = glm::max(da, glm::max(db, dc));
   std::size_t count = 0;
-  if (seenBy_.size() != triangles_.size() || ++query_ == 0) seenBy_.assign(triangles_.size(), 0), query_ = 1;
+  SeenMarks& seen = seen_.local();
+  if (seen.by.size() != triangles_.size() || ++seen.query == 0) seen.by.assign(triangles_.size(), 0), seen.query = 1;
   auto test = [&](std::uint32_t g) {
-    if (std::exchange(seenBy_[g], query_) == query_) return;
+    if (std::exchange(seen.by[g], seen.query) == seen.query) return;
     const glm::uvec3 s = triangles_[g];
     bool shares = false;
     for (int i = 0; i < 3; ++i)

@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "geometry/face_box_grid.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
@@ -44,7 +46,8 @@ class StarMover {
 
   /// Flipped-face badness of v's faces with v at `moved` (0 when all agree with the target with
   /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`;
-  /// with `defects`, counts everything and fills them in as well.
+  /// with `defects`, counts everything and fills them in as well. Calls from several threads may
+  /// run at once (while nothing moves).
   double badnessAround(std::uint32_t v, const glm::vec3& moved, double bound = std::numeric_limits<double>::infinity(),
                        Defects* defects = nullptr) const;
 
@@ -89,9 +92,13 @@ class StarMover {
   FaceBoxGrid grid_;
   std::vector<glm::vec3> gridded_;
   std::vector<std::uint32_t> movedFaces_;
-  // Per face, the query that last saw it (a query may meet one face more than once).
-  mutable std::vector<std::uint32_t> seenBy_;
-  mutable std::uint32_t query_ = 0;
+  // Per face, the query that last saw it (a query may meet one face more than once); one set per
+  // thread, so that candidates can be measured side by side.
+  struct SeenMarks {
+    std::vector<std::uint32_t> by;
+    std::uint32_t query = 0;
+  };
+  mutable tbb::enumerable_thread_specific<SeenMarks> seen_;
 };
 
 }  // namespace sdm

@@ -4,10 +4,13 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 #include "fit/fit_support.h"
 #include "fit/flip_repair.h"
+#include "fit/star_mover.h"
 #include "geometry/self_intersection.h"
 #include "geometry/triangle_scene.h"
 #include "param/lifted_relaxation.h"
@@ -150,5 +153,38 @@ TEST_CASE("retries run side by side give the result of retries run one after the
   std::size_t different = 0;
   for (std::size_t v = 0; v < sequential.outcome.positions.size(); ++v)
     different += sideBySide.outcome.positions[v] != sequential.outcome.positions[v];
+  CHECK(different == 0);
+}
+
+TEST_CASE("crossing counts taken from several threads at once are those taken one at a time", "[fit][repair]") {
+  // A level-3 icosphere on an ellipsoid, its north cap then pushed down through its south side:
+  // the stars there cross many faces.
+  const Mesh ellipsoid = makePrimitive(parsePrimitiveSpec("ellipsoid"));
+  std::vector<glm::dvec3> targetSphere;
+  for (const glm::vec3& p : ellipsoid.positions) targetSphere.push_back(glm::normalize(glm::dvec3(p)));
+  const SphericalAtlas atlas(ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, targetSphere);
+  const TargetSurface target(ellipsoid.positions, ellipsoid.triangles, nullptr, 0, 1);
+  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
+  const MeshTopology topology(sphere.positions.size(), sphere.triangles);
+  LiftedMesh mesh;
+  for (const glm::vec3& p : sphere.positions) mesh.sphere.push_back(glm::normalize(glm::dvec3(p)));
+  for (const glm::dvec3& y : mesh.sphere) mesh.at.push_back(atlas.locateAnywhere(y));
+  liftAll(atlas, mesh);
+  for (glm::dvec3& z : mesh.surface)
+    if (z.z > 0.3) z.z -= 1.2;
+  StarMover mover(atlas, topology, sphere.triangles, target, mesh);
+  mover.countCrossings(true);
+  const std::size_t n = mesh.surface.size();
+  std::vector<StarMover::Defects> oneAtATime(n), sideBySide(n);
+  for (std::uint32_t v = 0; v < n; ++v) mover.badnessAround(v, glm::vec3(mesh.surface[v]), 0.0, &oneAtATime[v]);
+  tbb::parallel_for(std::uint32_t(0), std::uint32_t(n), [&](std::uint32_t v) {
+    mover.badnessAround(v, glm::vec3(mesh.surface[v]), 0.0, &sideBySide[v]);
+  });
+  std::size_t crossings = 0, different = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    crossings += oneAtATime[v].crossings;
+    different += oneAtATime[v].crossings != sideBySide[v].crossings || oneAtATime[v].flipped != sideBySide[v].flipped;
+  }
+  CHECK(crossings > 100);
   CHECK(different == 0);
 }
