@@ -35,3 +35,25 @@ TEST_CASE("the coverage repair brings the cut-off tips of thin parts back", "[fi
     REQUIRE(run.prepared.target->closest(p).distance <= 1e-4f * run.quality.targetDiagonal);
   CHECK(run.prepared.problem.triangles == run.prepared.welded.triangles);
 }
+
+TEST_CASE("the repairs move the same vertices to the same places on one thread and on two", "[fit][repair]") {
+  // Both repairs measure a star's candidates side by side; which candidate wins must not depend
+  // on that (the coverage repair's hints of nearest target faces are shared between them).
+  FitOptions options;
+  options.seed = 2;
+  options.finishRetries = 0;
+  options.threads = 1;
+  const test::FitRun one = test::runFitJob("sphere:L3", test::cgalMesh("cow").string(), options);
+  options.threads = 2;
+  const test::FitRun two = test::runFitJob("sphere:L3", test::cgalMesh("cow").string(), options);
+  REQUIRE(one.outcome.finish);
+  REQUIRE(two.outcome.finish);
+  REQUIRE(one.outcome.finish->chosen.repairs.coverage);
+  CHECK(one.outcome.finish->chosen.repairs.coverage->moves > 0);
+  CHECK(one.outcome.finish->chosen.repairs.flips->moves > 0);
+  CHECK(two.outcome.finish->chosen.repairs.coverage->moves == one.outcome.finish->chosen.repairs.coverage->moves);
+  REQUIRE(two.outcome.positions.size() == one.outcome.positions.size());
+  std::size_t different = 0;
+  for (std::size_t v = 0; v < one.outcome.positions.size(); ++v) different += two.outcome.positions[v] != one.outcome.positions[v];
+  CHECK(different == 0);
+}
