@@ -278,9 +278,9 @@ bool improve(StarMover& mover, StarCoverage& coverage, SampleAssignment& samples
   std::stable_sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.cost < b.cost; });
   // No worse in the flip repair's measure, and no face more that `sdm eval` counts.
   StarMover::Defects defects, moved;
-  const double badness = mover.badnessAround(v, here, 0.0, &defects) + 1e-9;
+  const double badness = mover.badnessAround(v, here, mesh.at[v].face, 0.0, &defects) + 1e-9;
   for (const Trial& trial : trials)
-    if (mover.badnessAround(v, mover.lift(trial.at), 0.0, &moved) <= badness && moved.noWorseThan(defects)) {
+    if (mover.badnessAround(v, mover.lift(trial.at), trial.at.face, 0.0, &moved) <= badness && moved.noWorseThan(defects)) {
       mover.moveTo(v, trial.sphere, trial.at);
       samples.reassign(topology.faces(v));
       return true;

@@ -20,7 +20,7 @@ using glm::dvec3;
 // faces and keeps them positive on the sphere. The candidates are measured side by side, each
 // against the badness now (below it, the measure is exact), and then compared in their order.
 bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
-  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]));
+  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face);
   if (current <= 0.0) return false;
   const std::vector<dvec3> candidates = mover.starCandidates(v);
   std::vector<double> badness(candidates.size(), current);
@@ -28,7 +28,7 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
   tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t i) {
     if (!mover.positiveAround(v, candidates[i])) return;
     at[i] = mover.locate(v, candidates[i]);
-    badness[i] = mover.badnessAround(v, mover.lift(at[i]), current);
+    badness[i] = mover.badnessAround(v, mover.lift(at[i]), at[i].face, current);
   });
   double best = current;
   std::size_t chosen = candidates.size();
@@ -43,15 +43,15 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
 // of v's faces are flipped or crossing.
 bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
   StarMover::Defects now;
-  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), 0.0, &now);
+  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &now);
   if (current <= 0.0) return false;
   double best = current;
   AtlasPoint bestAt = mesh.at[v];
   for (const AtlasPoint& at : mover.surfaceCandidates(v)) {
     const glm::vec3 p = mover.lift(at);
-    if (mover.badnessAround(v, p, best) >= best - 1e-9) continue;
+    if (mover.badnessAround(v, p, at.face, best) >= best - 1e-9) continue;
     StarMover::Defects defects;
-    const double badness = mover.badnessAround(v, p, 0.0, &defects);
+    const double badness = mover.badnessAround(v, p, at.face, 0.0, &defects);
     if (badness < best - 1e-9 && defects.noWorseThan(now)) best = badness, bestAt = at;
   }
   if (best >= current) return false;
@@ -112,7 +112,8 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
       if (!moved[f]) stillFlipped.push_back(f);
     for (std::uint32_t f : touched) {
       const glm::uvec3 t = triangles[f];
-      if (isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target)) stillFlipped.push_back(f);
+      const std::uint32_t cornerFaces[3] = {mesh.at[t.x].face, mesh.at[t.y].face, mesh.at[t.z].face};
+      if (isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target, cornerFaces)) stillFlipped.push_back(f);
     }
     std::sort(stillFlipped.begin(), stillFlipped.end());
     flipped = std::move(stillFlipped);

@@ -31,8 +31,9 @@ double thinness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
 
 // How badly a face disagrees with the target; `counted`: whether faceOnTarget, the rule of
 // `sdm eval`, calls it flipped or degenerate.
-double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target, bool& counted) {
-  const FaceOnTarget face = faceOnTarget(a, b, c, target);
+double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target,
+                   std::span<const std::uint32_t> cornerFaces, bool& counted) {
+  const FaceOnTarget face = faceOnTarget(a, b, c, target, cornerFaces);
   counted = face.side != FaceSide::Outward;
   if (face.side == FaceSide::Degenerate) return 1.0 + kBadnessMarginCosine;
   const double q = thinness(a, b, c);
@@ -43,9 +44,10 @@ double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, c
 
 }  // namespace
 
-bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
+bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target,
+                           std::span<const std::uint32_t> cornerFaces) {
   bool counted = false;
-  faceBadness(a, b, c, target, counted);
+  faceBadness(a, b, c, target, cornerFaces, counted);
   return counted;
 }
 
@@ -54,8 +56,9 @@ std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> 
   std::vector<std::uint8_t> flipped(triangles.size(), 0);
   tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) {
     const glm::uvec3 t = triangles[f];
+    const std::uint32_t cornerFaces[3] = {mesh.at[t.x].face, mesh.at[t.y].face, mesh.at[t.z].face};
     flipped[f] = isFlippedOrDegenerate(glm::vec3(mesh.surface[t.x]), glm::vec3(mesh.surface[t.y]),
-                                       glm::vec3(mesh.surface[t.z]), target);
+                                       glm::vec3(mesh.surface[t.z]), target, cornerFaces);
   });
   std::vector<std::uint32_t> list;
   for (std::uint32_t f = 0; f < triangles.size(); ++f)
@@ -63,14 +66,17 @@ std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> 
   return list;
 }
 
-double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, double bound, Defects* defects) const {
+double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::uint32_t movedOn, double bound,
+                                Defects* defects) const {
   if (defects) *defects = {}, bound = std::numeric_limits<double>::infinity();
   double sum = 0.0;
   const auto faces = topology_.faces(v);
   for (std::uint32_t f : faces) {
     const glm::uvec3 t = triangles_[f];
     bool counted = false;
-    sum += faceBadness(at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved), target_, counted);
+    std::uint32_t cornerFaces[3];
+    for (int k = 0; k < 3; ++k) cornerFaces[k] = t[k] == v ? movedOn : mesh_.at[t[k]].face;
+    sum += faceBadness(at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved), target_, cornerFaces, counted);
     if (defects) defects->flipped += counted;
   }
   if (!crossings_) return sum;

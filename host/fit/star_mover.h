@@ -21,7 +21,9 @@
 namespace sdm {
 
 /// Flipped or degenerate as `sdm eval` counts them.
-bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target);
+/// `cornerFaces`: as for faceOnTarget.
+bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target,
+                           std::span<const std::uint32_t> cornerFaces = {});
 
 /// The faces (ascending) that `sdm eval` counts as flipped or degenerate.
 std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> triangles, const LiftedMesh& mesh,
@@ -44,11 +46,12 @@ class StarMover {
     bool noWorseThan(const Defects& other) const { return flipped <= other.flipped && crossings <= other.crossings; }
   };
 
-  /// Flipped-face badness of v's faces with v at `moved` (0 when all agree with the target with
+  /// Flipped-face badness of v's faces with v at `moved`, on target face `movedOn` (0 when all agree with the target with
   /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`;
   /// with `defects`, counts everything and fills them in as well. Calls from several threads may
   /// run at once (while nothing moves).
-  double badnessAround(std::uint32_t v, const glm::vec3& moved, double bound = std::numeric_limits<double>::infinity(),
+  double badnessAround(std::uint32_t v, const glm::vec3& moved, std::uint32_t movedOn,
+                       double bound = std::numeric_limits<double>::infinity(),
                        Defects* defects = nullptr) const;
 
   /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of

@@ -6,7 +6,8 @@
 
 namespace sdm {
 
-FaceOnTarget faceOnTarget(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target) {
+FaceOnTarget faceOnTarget(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target,
+                          std::span<const std::uint32_t> cornerFaces) {
   FaceOnTarget out;
   const glm::dvec3 da(a), db(b), dc(c);
   if (isDegenerateTriangle(da, db, dc)) {
@@ -14,7 +15,7 @@ FaceOnTarget faceOnTarget(const glm::vec3& a, const glm::vec3& b, const glm::vec
     return out;
   }
   out.areaVector = glm::cross(db - da, dc - da);
-  out.closest = target.closest((a + b + c) / 3.0f);
+  out.closest = target.closestNear((a + b + c) / 3.0f, cornerFaces);
   if (!(glm::dot(out.areaVector, glm::dvec3(out.closest.normal)) > 0.0)) out.side = FaceSide::Flipped;
   return out;
 }

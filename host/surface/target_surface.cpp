@@ -2,7 +2,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/random.h"
@@ -187,6 +189,19 @@ TargetPoint TargetSurface::pointCloudQuery(const glm::vec3& query) const {
 TargetPoint TargetSurface::closest(const glm::vec3& query) const {
   if (isPointCloud()) return pointCloudQuery(query);
   const SurfaceHit hit = scene_->closestPoint(query);
+  return fromHit(query, hit.face, hit.bary, hit.point);
+}
+
+TargetPoint TargetSurface::closestNear(const glm::vec3& query, std::span<const std::uint32_t> nearFaces) const {
+  if (isPointCloud() || nearFaces.empty()) return closest(query);
+  float nearest = std::numeric_limits<float>::infinity();
+  for (std::uint32_t f : nearFaces) {
+    const glm::uvec3 t = triangles_[f];
+    nearest = std::min(nearest, closestPointOnTriangle(query, positions_[t.x], positions_[t.y], positions_[t.z]).distanceSquared);
+  }
+  // Slack for rounding in the search's ball test; a miss falls back to the whole target.
+  const SurfaceHit hit = scene_->closestPoint(query, std::sqrt(nearest) * 1.001f + 1e-30f);
+  if (!hit.valid) return closest(query);
   return fromHit(query, hit.face, hit.bary, hit.point);
 }
 

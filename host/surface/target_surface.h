@@ -58,6 +58,9 @@ class TargetSurface {
 
   /// Closest surface point to `query`, searching the whole target.
   TargetPoint closest(const glm::vec3& query) const;
+  /// closest(query), the search bounded by the distance to `nearFaces` (faces the query is known
+  /// to lie near): the same point, found with fewer visits.
+  TargetPoint closestNear(const glm::vec3& query, std::span<const std::uint32_t> nearFaces) const;
   /// Closest surface point found by walking from `hint` (a TargetPoint::face of a nearby earlier
   /// query). Cheaper than closest() and stays on the same sheet of a thin part.
   TargetPoint project(const glm::vec3& query, std::uint32_t hint) const;

@@ -56,13 +56,18 @@ TEST_CASE("the finish and sdm eval call the same faces flipped on a crease of th
   const FaceOrientation judged = classifyFaceOrientation(positions, triangles, target);
   std::vector<std::uint8_t> flippedByEval(triangles.size(), 0);
   for (std::uint32_t f : judged.flipped) flippedByEval[f] = 1;
-  std::size_t flipped = 0, disagreements = 0;
+  std::size_t flipped = 0, disagreements = 0, boundedDisagreements = 0;
+  // The finish bounds its search by target faces under the corners: faces of either slope, or both.
+  const std::uint32_t cornerFaces[3][3] = {{0, 0, 0}, {3, 3, 2}, {1, 2, 3}};
   for (std::uint32_t f = 0; f < triangles.size(); ++f) {
     const glm::uvec3 t = triangles[f];
     const bool byFinish = isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target);
     flipped += byFinish;
     disagreements += byFinish != bool(flippedByEval[f]);
+    boundedDisagreements +=
+        isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target, cornerFaces[f % 3]) != bool(flippedByEval[f]);
   }
+  CHECK(boundedDisagreements == 0);
   CHECK(judged.degenerate.empty());
   CHECK(flipped > 0);
   CHECK(flipped < triangles.size());

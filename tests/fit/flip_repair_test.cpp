@@ -176,9 +176,9 @@ TEST_CASE("crossing counts taken from several threads at once are those taken on
   mover.countCrossings(true);
   const std::size_t n = mesh.surface.size();
   std::vector<StarMover::Defects> oneAtATime(n), sideBySide(n);
-  for (std::uint32_t v = 0; v < n; ++v) mover.badnessAround(v, glm::vec3(mesh.surface[v]), 0.0, &oneAtATime[v]);
+  for (std::uint32_t v = 0; v < n; ++v) mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &oneAtATime[v]);
   tbb::parallel_for(std::uint32_t(0), std::uint32_t(n), [&](std::uint32_t v) {
-    mover.badnessAround(v, glm::vec3(mesh.surface[v]), 0.0, &sideBySide[v]);
+    mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &sideBySide[v]);
   });
   std::size_t crossings = 0, different = 0;
   for (std::size_t v = 0; v < n; ++v) {
