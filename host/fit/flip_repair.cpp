@@ -23,12 +23,22 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
   const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face);
   if (current <= 0.0) return false;
   const std::vector<dvec3> candidates = mover.starCandidates(v);
-  std::vector<double> badness(candidates.size(), current);
+  std::vector<std::uint8_t> positive(candidates.size(), 0);
   std::vector<AtlasPoint> at(candidates.size());
+  std::vector<glm::vec3> lifted(candidates.size());
   tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t i) {
-    if (!mover.positiveAround(v, candidates[i])) return;
+    if (!(positive[i] = mover.positiveAround(v, candidates[i]))) return;
     at[i] = mover.locate(v, candidates[i]);
-    badness[i] = mover.badnessAround(v, mover.lift(at[i]), at[i].face, current);
+    lifted[i] = mover.lift(at[i]);
+  });
+  std::vector<glm::vec3> places;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (positive[i]) places.push_back(lifted[i]);
+  StarMover::Neighbourhood near;
+  mover.gatherAround(v, places, near);
+  std::vector<double> badness(candidates.size(), current);
+  tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t i) {
+    if (positive[i]) badness[i] = mover.badnessAround(v, lifted[i], at[i].face, current, nullptr, &near);
   });
   double best = current;
   std::size_t chosen = candidates.size();
@@ -47,11 +57,17 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v)
   if (current <= 0.0) return false;
   double best = current;
   AtlasPoint bestAt = mesh.at[v];
-  for (const AtlasPoint& at : mover.surfaceCandidates(v)) {
-    const glm::vec3 p = mover.lift(at);
-    if (mover.badnessAround(v, p, at.face, best) >= best - 1e-9) continue;
+  const std::vector<AtlasPoint> candidates = mover.surfaceCandidates(v);
+  std::vector<glm::vec3> lifted;
+  for (const AtlasPoint& at : candidates) lifted.push_back(mover.lift(at));
+  StarMover::Neighbourhood near;
+  mover.gatherAround(v, lifted, near);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const AtlasPoint& at = candidates[i];
+    const glm::vec3& p = lifted[i];
+    if (mover.badnessAround(v, p, at.face, best, nullptr, &near) >= best - 1e-9) continue;
     StarMover::Defects defects;
-    const double badness = mover.badnessAround(v, p, at.face, 0.0, &defects);
+    const double badness = mover.badnessAround(v, p, at.face, 0.0, &defects, &near);
     if (badness < best - 1e-9 && defects.noWorseThan(now)) best = badness, bestAt = at;
   }
   if (best >= current) return false;

@@ -42,6 +42,29 @@ double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, c
   return sliver + (cosine > 0.0 ? std::max(0.0, kBadnessMarginCosine - cosine) : 1.0 + kBadnessMarginCosine - cosine);
 }
 
+// A double box rounded outward to float: float boxes apart are apart in double too.
+float roundedDown(double x) {
+  const float f = float(x);
+  return double(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float roundedUp(double x) {
+  const float f = float(x);
+  return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+StarMover::FloatBox outwardBox(const dvec3& low, const dvec3& high) {
+  return {{roundedDown(low.x), roundedDown(low.y), roundedDown(low.z)}, {roundedUp(high.x), roundedUp(high.y), roundedUp(high.z)}};
+}
+bool apart(const StarMover::FloatBox& p, const StarMover::FloatBox& q) {
+  return p.high.x < q.low.x || p.high.y < q.low.y || p.high.z < q.low.z || q.high.x < p.low.x || q.high.y < p.low.y ||
+         q.high.z < p.low.z;
+}
+
+// Slack of a grid query: the grid holds the faces where they were gridded, up to float rounding.
+float gridPad(const glm::vec3& low, const glm::vec3& high) {
+  return 1e-5f * (1.0f + std::max({std::fabs(low.x), std::fabs(low.y), std::fabs(low.z), std::fabs(high.x),
+                                   std::fabs(high.y), std::fabs(high.z)}));
+}
+
 }  // namespace
 
 bool isFlippedOrDegenerate(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const TargetSurface& target,
@@ -67,7 +90,7 @@ std::vector<std::uint32_t> flippedOrDegenerateFaces(std::span<const glm::uvec3> 
 }
 
 double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::uint32_t movedOn, double bound,
-                                Defects* defects) const {
+                                Defects* defects, const Neighbourhood* near) const {
   if (defects) *defects = {}, bound = std::numeric_limits<double>::infinity();
   double sum = 0.0;
   const auto faces = topology_.faces(v);
@@ -83,7 +106,7 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::ui
   for (std::uint32_t f : faces) {
     if (sum >= bound) return sum;
     const glm::uvec3 t = triangles_[f];
-    const std::size_t crossings = intersections(t, at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved));
+    const std::size_t crossings = intersections(t, at(t.x, v, moved), at(t.y, v, moved), at(t.z, v, moved), near);
     sum += double(crossings);
     if (defects) defects->crossings += crossings;
   }
@@ -148,15 +171,25 @@ void StarMover::moveTo(std::uint32_t v, const dvec3& y, const AtlasPoint& at) {
   mesh_.normal[v] = atlas_.liftNormal(at);
   if (!crossings_) return;
   const auto faces = topology_.faces(v);
+  for (std::uint32_t f : faces) rebox(f);
   movedFaces_.insert(movedFaces_.end(), faces.begin(), faces.end());
   const std::size_t regridAfter = std::max(tuning::kCrossingGridMinMovedFaces,
                                            std::size_t(tuning::kCrossingGridMovedFacesPerRoot * std::sqrt(double(triangles_.size()))));
   if (movedFaces_.size() > regridAfter) regrid();
 }
 
+void StarMover::rebox(std::uint32_t face) {
+  const glm::uvec3 t = triangles_[face];
+  const dvec3 &a = mesh_.surface[t.x], &b = mesh_.surface[t.y], &c = mesh_.surface[t.z];
+  boxes_[face] = outwardBox(glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c)));
+}
+
 void StarMover::countCrossings(bool on) {
   crossings_ = on;
-  if (on) regrid();
+  if (!on) return;
+  boxes_.resize(triangles_.size());
+  for (std::uint32_t f = 0; f < triangles_.size(); ++f) rebox(f);
+  regrid();
 }
 
 void StarMover::regrid() {
@@ -166,30 +199,60 @@ void StarMover::regrid() {
   movedFaces_.clear();
 }
 
-std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const {
+void StarMover::gatherAround(std::uint32_t v, std::span<const glm::vec3> places, Neighbourhood& out) const {
+  dvec3 low(std::numeric_limits<double>::infinity()), high(-std::numeric_limits<double>::infinity());
+  for (const glm::vec3& p : places) low = glm::min(low, dvec3(p)), high = glm::max(high, dvec3(p));
+  for (std::uint32_t u : topology_.ring(v)) low = glm::min(low, mesh_.surface[u]), high = glm::max(high, mesh_.surface[u]);
+  out.box = outwardBox(low, high);
+  out.boxes.clear();
+  out.faces.clear();
+  SeenMarks& seen = seen_.local();
+  if (seen.by.size() != triangles_.size() || ++seen.query == 0) seen.by.assign(triangles_.size(), 0), seen.query = 1;
+  auto keep = [&](std::uint32_t g) {
+    if (apart(out.box, boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
+    out.boxes.push_back(boxes_[g]);
+    out.faces.push_back(g);
+  };
+  const glm::vec3 fLow(low), fHigh(high);
+  const float pad = gridPad(fLow, fHigh);
+  grid_.forEachFaceMeeting(fLow - pad, fHigh + pad, keep);
+  for (std::uint32_t g : movedFaces_) keep(g);
+}
+
+std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                                     const Neighbourhood* near) const {
   const dvec3 da(a), db(b), dc(c);
   const dvec3 low = glm::min(da, glm::min(db, dc)), high = glm::max(da, glm::max(db, dc));
   std::size_t count = 0;
-  SeenMarks& seen = seen_.local();
-  if (seen.by.size() != triangles_.size() || ++seen.query == 0) seen.by.assign(triangles_.size(), 0), seen.query = 1;
-  auto test = [&](std::uint32_t g) {
-    if (std::exchange(seen.by[g], seen.query) == seen.query) return;
+  const FloatBox box = outwardBox(low, high);
+  auto crosses = [&](std::uint32_t g) {
     const glm::uvec3 s = triangles_[g];
     bool shares = false;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) shares = shares || t[i] == s[j];
-    if (shares) return;
+    if (shares) return false;
     const dvec3 &d = mesh_.surface[s.x], &e = mesh_.surface[s.y], &f = mesh_.surface[s.z];
     // Boxes apart (strictly: closed triangles that touch intersect): no test needed.
     const dvec3 otherLow = glm::min(d, glm::min(e, f)), otherHigh = glm::max(d, glm::max(e, f));
-    if (glm::any(glm::lessThan(high, otherLow)) || glm::any(glm::lessThan(otherHigh, low))) return;
-    count += trianglesIntersect(da, db, dc, d, e, f);
+    if (glm::any(glm::lessThan(high, otherLow)) || glm::any(glm::lessThan(otherHigh, low))) return false;
+    return trianglesIntersect(da, db, dc, d, e, f);
+  };
+  if (near) {
+    // Gathered once for the star: each face there once, its box beside it.
+    for (std::size_t i = 0; i < near->faces.size(); ++i)
+      if (!apart(box, near->boxes[i])) count += crosses(near->faces[i]);
+    return count;
+  }
+  SeenMarks& seen = seen_.local();
+  if (seen.by.size() != triangles_.size() || ++seen.query == 0) seen.by.assign(triangles_.size(), 0), seen.query = 1;
+  auto test = [&](std::uint32_t g) {
+    if (apart(box, boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
+    count += crosses(g);
   };
   // A face that meets this one has its box overlapping this box: it is gridded where it is now,
   // up to float rounding (the pad), or it is among the faces moved since.
   const glm::vec3 fLow(low), fHigh(high);
-  const float pad = 1e-5f * (1.0f + std::max({std::fabs(fLow.x), std::fabs(fLow.y), std::fabs(fLow.z), std::fabs(fHigh.x),
-                                              std::fabs(fHigh.y), std::fabs(fHigh.z)}));
+  const float pad = gridPad(fLow, fHigh);
   grid_.forEachFaceMeeting(fLow - pad, fHigh + pad, test);
   for (std::uint32_t g : movedFaces_) test(g);
   return count;

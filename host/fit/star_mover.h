@@ -46,13 +46,26 @@ class StarMover {
     bool noWorseThan(const Defects& other) const { return flipped <= other.flipped && crossings <= other.crossings; }
   };
 
-  /// Flipped-face badness of v's faces with v at `moved`, on target face `movedOn` (0 when all agree with the target with
-  /// room), plus one for each other face they cross. Stops counting once the sum reaches `bound`;
-  /// with `defects`, counts everything and fills them in as well. Calls from several threads may
-  /// run at once (while nothing moves).
+  /// Every face that may cross a face of v's star while v stays within the box of `places`:
+  /// gathered once, then what badnessAround tests its candidates against.
+  struct FloatBox {
+    glm::vec3 low, high;
+  };
+  struct Neighbourhood {
+    FloatBox box;
+    std::vector<FloatBox> boxes;
+    std::vector<std::uint32_t> faces;
+  };
+  void gatherAround(std::uint32_t v, std::span<const glm::vec3> places, Neighbourhood& out) const;
+
+  /// Flipped-face badness of v's faces with v at `moved`, on target face `movedOn` (0 when all
+  /// agree with the target with room), plus one for each other face they cross. Stops counting
+  /// once the sum reaches `bound`; with `defects`, counts everything and fills them in as well.
+  /// With `near` (gathered for places that include `moved`), the crossings are looked for there.
+  /// Calls from several threads may run at once (while nothing moves).
   double badnessAround(std::uint32_t v, const glm::vec3& moved, std::uint32_t movedOn,
-                       double bound = std::numeric_limits<double>::infinity(),
-                       Defects* defects = nullptr) const;
+                       double bound = std::numeric_limits<double>::infinity(), Defects* defects = nullptr,
+                       const Neighbourhood* near = nullptr) const;
 
   /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of
   /// each edge of the ring, toward the ring's centre (the positivity test refuses what leaves it).
@@ -81,7 +94,8 @@ class StarMover {
   glm::vec3 at(std::uint32_t u, std::uint32_t v, const glm::vec3& moved) const {
     return u == v ? moved : glm::vec3(mesh_.surface[u]);
   }
-  std::size_t intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const;
+  std::size_t intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                            const Neighbourhood* near) const;
 
   const SphericalAtlas& atlas_;
   const MeshTopology& topology_;
@@ -95,6 +109,10 @@ class StarMover {
   FaceBoxGrid grid_;
   std::vector<glm::vec3> gridded_;
   std::vector<std::uint32_t> movedFaces_;
+  // Every face's box where it is now, rounded outward to float: a face whose box this one misses
+  // misses it in double too, and is passed over before anything else of it is read.
+  std::vector<FloatBox> boxes_;
+  void rebox(std::uint32_t face);
   // Per face, the query that last saw it (a query may meet one face more than once); one set per
   // thread, so that candidates can be measured side by side.
   struct SeenMarks {

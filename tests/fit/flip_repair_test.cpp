@@ -156,29 +156,73 @@ TEST_CASE("retries run side by side give the result of retries run one after the
   CHECK(different == 0);
 }
 
-TEST_CASE("crossing counts taken from several threads at once are those taken one at a time", "[fit][repair]") {
-  // A level-3 icosphere on an ellipsoid, its north cap then pushed down through its south side:
-  // the stars there cross many faces.
-  const Mesh ellipsoid = makePrimitive(parsePrimitiveSpec("ellipsoid"));
-  std::vector<glm::dvec3> targetSphere;
-  for (const glm::vec3& p : ellipsoid.positions) targetSphere.push_back(glm::normalize(glm::dvec3(p)));
-  const SphericalAtlas atlas(ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, targetSphere);
-  const TargetSurface target(ellipsoid.positions, ellipsoid.triangles, nullptr, 0, 1);
-  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
-  const MeshTopology topology(sphere.positions.size(), sphere.triangles);
-  LiftedMesh mesh;
-  for (const glm::vec3& p : sphere.positions) mesh.sphere.push_back(glm::normalize(glm::dvec3(p)));
-  for (const glm::dvec3& y : mesh.sphere) mesh.at.push_back(atlas.locateAnywhere(y));
-  liftAll(atlas, mesh);
-  for (glm::dvec3& z : mesh.surface)
-    if (z.z > 0.3) z.z -= 1.2;
-  StarMover mover(atlas, topology, sphere.triangles, target, mesh);
+namespace {
+
+// A level-3 icosphere lifted onto an ellipsoid, its north cap then pushed down through its south
+// side: the stars there cross many faces.
+struct PushedThrough {
+  Mesh ellipsoid = makePrimitive(parsePrimitiveSpec("ellipsoid"));
+  std::vector<glm::dvec3> targetSphere = [&] {
+    std::vector<glm::dvec3> out;
+    for (const glm::vec3& p : ellipsoid.positions) out.push_back(glm::normalize(glm::dvec3(p)));
+    return out;
+  }();
+  SphericalAtlas atlas{ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, targetSphere};
+  TargetSurface target{ellipsoid.positions, ellipsoid.triangles, nullptr, 0, 1};
+  Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
+  MeshTopology topology{sphere.positions.size(), sphere.triangles};
+  LiftedMesh mesh = [&] {
+    LiftedMesh out;
+    for (const glm::vec3& p : sphere.positions) out.sphere.push_back(glm::normalize(glm::dvec3(p)));
+    for (const glm::dvec3& y : out.sphere) out.at.push_back(atlas.locateAnywhere(y));
+    liftAll(atlas, out);
+    for (glm::dvec3& z : out.surface)
+      if (z.z > 0.3) z.z -= 1.2;
+    return out;
+  }();
+};
+
+}  // namespace
+
+TEST_CASE("crossings looked for among a star's gathered neighbours are those the grid finds", "[fit][repair]") {
+  PushedThrough c;
+  StarMover mover(c.atlas, c.topology, c.sphere.triangles, c.target, c.mesh);
   mover.countCrossings(true);
-  const std::size_t n = mesh.surface.size();
+  std::size_t crossings = 0, candidates = 0, different = 0;
+  for (std::uint32_t v = 0; v < c.mesh.surface.size(); v += 3) {
+    // Places of v: its star's candidates, lifted (as the repairs measure them).
+    std::vector<glm::vec3> places;
+    std::vector<std::uint32_t> on;
+    for (const glm::dvec3& y : mover.starCandidates(v)) {
+      const AtlasPoint at = mover.locate(v, y);
+      places.push_back(mover.lift(at));
+      on.push_back(at.face);
+    }
+    StarMover::Neighbourhood near;
+    mover.gatherAround(v, places, near);
+    for (std::size_t i = 0; i < places.size(); ++i) {
+      StarMover::Defects byGrid, byNeighbourhood;
+      const double a = mover.badnessAround(v, places[i], on[i], 0.0, &byGrid);
+      const double b = mover.badnessAround(v, places[i], on[i], 0.0, &byNeighbourhood, &near);
+      crossings += byGrid.crossings;
+      ++candidates;
+      different += a != b || byGrid.crossings != byNeighbourhood.crossings;
+    }
+  }
+  INFO(candidates << " candidates");
+  CHECK(crossings > 100);
+  CHECK(different == 0);
+}
+
+TEST_CASE("crossing counts taken from several threads at once are those taken one at a time", "[fit][repair]") {
+  PushedThrough c;
+  StarMover mover(c.atlas, c.topology, c.sphere.triangles, c.target, c.mesh);
+  mover.countCrossings(true);
+  const std::size_t n = c.mesh.surface.size();
   std::vector<StarMover::Defects> oneAtATime(n), sideBySide(n);
-  for (std::uint32_t v = 0; v < n; ++v) mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &oneAtATime[v]);
+  for (std::uint32_t v = 0; v < n; ++v) mover.badnessAround(v, glm::vec3(c.mesh.surface[v]), c.mesh.at[v].face, 0.0, &oneAtATime[v]);
   tbb::parallel_for(std::uint32_t(0), std::uint32_t(n), [&](std::uint32_t v) {
-    mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &sideBySide[v]);
+    mover.badnessAround(v, glm::vec3(c.mesh.surface[v]), c.mesh.at[v].face, 0.0, &sideBySide[v]);
   });
   std::size_t crossings = 0, different = 0;
   for (std::size_t v = 0; v < n; ++v) {
