@@ -277,10 +277,15 @@ bool improve(StarMover& mover, StarCoverage& coverage, SampleAssignment& samples
   if (trials.empty()) return false;
   std::stable_sort(trials.begin(), trials.end(), [](const Trial& a, const Trial& b) { return a.cost < b.cost; });
   // No worse in the flip repair's measure, and no face more that `sdm eval` counts.
+  // The faces that may cross the star's, gathered for where it is and the first trial (most often
+  // the one kept).
+  const glm::vec3 places[2] = {here, mover.lift(trials.front().at)};
+  StarMover::Neighbourhood near;
+  mover.gatherAround(v, places, near);
   StarMover::Defects defects, moved;
-  const double badness = mover.badnessAround(v, here, mesh.at[v].face, 0.0, &defects) + 1e-9;
+  const double badness = mover.badnessAround(v, here, mesh.at[v].face, 0.0, &defects, &near) + 1e-9;
   for (const Trial& trial : trials)
-    if (mover.badnessAround(v, mover.lift(trial.at), trial.at.face, 0.0, &moved) <= badness && moved.noWorseThan(defects)) {
+    if (mover.badnessAround(v, mover.lift(trial.at), trial.at.face, 0.0, &moved, &near) <= badness && moved.noWorseThan(defects)) {
       mover.moveTo(v, trial.sphere, trial.at);
       samples.reassign(topology.faces(v));
       return true;

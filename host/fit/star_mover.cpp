@@ -103,6 +103,7 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::ui
     if (defects) defects->flipped += counted;
   }
   if (!crossings_) return sum;
+  if (near && !near->holds(moved)) near = nullptr;
   for (std::uint32_t f : faces) {
     if (sum >= bound) return sum;
     const glm::uvec3 t = triangles_[f];

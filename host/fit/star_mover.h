@@ -52,7 +52,11 @@ class StarMover {
     glm::vec3 low, high;
   };
   struct Neighbourhood {
-    FloatBox box;
+    FloatBox box;  // of the ring and the places: v anywhere inside, its faces stay inside
+    bool holds(const glm::vec3& p) const {
+      return box.low.x <= p.x && box.low.y <= p.y && box.low.z <= p.z && p.x <= box.high.x && p.y <= box.high.y &&
+             p.z <= box.high.z;
+    }
     std::vector<FloatBox> boxes;
     std::vector<std::uint32_t> faces;
   };
@@ -61,7 +65,7 @@ class StarMover {
   /// Flipped-face badness of v's faces with v at `moved`, on target face `movedOn` (0 when all
   /// agree with the target with room), plus one for each other face they cross. Stops counting
   /// once the sum reaches `bound`; with `defects`, counts everything and fills them in as well.
-  /// With `near` (gathered for places that include `moved`), the crossings are looked for there.
+  /// With `near`, gathered for v, the crossings are looked for there when it holds `moved`.
   /// Calls from several threads may run at once (while nothing moves).
   double badnessAround(std::uint32_t v, const glm::vec3& moved, std::uint32_t movedOn,
                        double bound = std::numeric_limits<double>::infinity(), Defects* defects = nullptr,

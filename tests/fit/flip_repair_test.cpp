@@ -184,7 +184,7 @@ struct PushedThrough {
 
 }  // namespace
 
-TEST_CASE("crossings looked for among a star's gathered neighbours are those the grid finds", "[fit][repair]") {
+TEST_CASE("crossings looked for among a star's gathered neighbours are those the grid finds, also where it was not gathered for", "[fit][repair]") {
   PushedThrough c;
   StarMover mover(c.atlas, c.topology, c.sphere.triangles, c.target, c.mesh);
   mover.countCrossings(true);
@@ -200,6 +200,10 @@ TEST_CASE("crossings looked for among a star's gathered neighbours are those the
     }
     StarMover::Neighbourhood near;
     mover.gatherAround(v, places, near);
+    // And a place it was not gathered for, across the mesh: there the grid must be asked.
+    const std::uint32_t across = (v + std::uint32_t(c.mesh.surface.size()) / 2) % std::uint32_t(c.mesh.surface.size());
+    places.push_back(glm::vec3(c.mesh.surface[across]));
+    on.push_back(c.mesh.at[across].face);
     for (std::size_t i = 0; i < places.size(); ++i) {
       StarMover::Defects byGrid, byNeighbourhood;
       const double a = mover.badnessAround(v, places[i], on[i], 0.0, &byGrid);
