@@ -149,6 +149,10 @@ inline constexpr double kCrossingGridCellExtents = 1.0;
 /// of the mesh's face count (dimensionless): every crossing query also tests the moved faces, and
 /// a rebuild costs in proportion to all faces, so the cheapest interval grows with their root.
 inline constexpr double kCrossingGridMovedFacesPerRoot = 0.5;
+/// Factor (dimensionless) on a known upper bound of a point's distance to a mesh when it is used as
+/// the radius of a closest-point search: Embree's ball test rounds, and the face at that distance
+/// must still be visited.
+inline constexpr float kSearchBallSlack = 1.001f;
 /// At least this many moved faces (count) between rebuilds, for small meshes.
 inline constexpr std::size_t kCrossingGridMinMovedFaces = 32;
 /// Cells (count) a face's box may meet before the crossing grid keeps it in the list every query

@@ -116,18 +116,12 @@ struct LiftedFace {
 // this face point, and those under the face's corners. An upper bound of p's distance to the
 // target that needs no search.
 float distanceToLikelyFaces(const glm::vec3& p, const LiftedFace& face, std::uint32_t lastNearest, const TargetSurface& target) {
-  const auto positions = target.positions();
-  float best = std::numeric_limits<float>::infinity();
-  auto to = [&](std::uint32_t f) {
-    const glm::uvec3 t = target.triangles()[f];
-    best = std::min(best, closestPointOnTriangle(p, positions[t.x], positions[t.y], positions[t.z]).distanceSquared);
-  };
-  if (lastNearest != kNoFace) to(lastNearest);
-  for (int k = 0; k < 3; ++k)
-    if (face.targetFace[k] != lastNearest && (k == 0 || face.targetFace[k] != face.targetFace[0]) &&
-        (k < 2 || face.targetFace[2] != face.targetFace[1]))
-      to(face.targetFace[k]);
-  return std::sqrt(best);
+  std::uint32_t likely[4];
+  std::size_t count = 0;
+  if (lastNearest != kNoFace) likely[count++] = lastNearest;
+  for (std::uint32_t f : face.targetFace)
+    if (std::find(likely, likely + count, f) == likely + count) likely[count++] = f;
+  return target.distanceToFaces(p, std::span<const std::uint32_t>(likely, count));
 }
 
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
@@ -147,8 +141,8 @@ double faceExcess(const LiftedFace& face, const TargetSurface& target, double re
     std::atomic_ref<std::uint32_t> lastNearest(face.lastNearest[k]);
     const float likely = distanceToLikelyFaces(p, face, lastNearest.load(std::memory_order_relaxed), target);
     if (likely < float(reach)) continue;
-    // Slack for rounding in the search's ball test; a miss falls back to the cap.
-    SurfaceHit hit = target.scene().closestUnlessCloserThan(p, float(reach), std::min(float(cap), likely * 1.001f));
+    // A miss (rounding) falls back to the cap.
+    SurfaceHit hit = target.scene().closestUnlessCloserThan(p, float(reach), std::min(float(cap), TriangleScene::radiusReaching(likely)));
     if (!hit.valid) hit = target.scene().closestPoint(p, float(cap));
     if (hit.valid) lastNearest.store(hit.face, std::memory_order_relaxed);
     const float d = hit.distance;

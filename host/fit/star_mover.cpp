@@ -208,7 +208,7 @@ void StarMover::gatherAround(std::uint32_t v, std::span<const glm::vec3> places,
   out.boxes.clear();
   out.faces.clear();
   SeenMarks& seen = seen_.local();
-  if (seen.by.size() != triangles_.size() || ++seen.query == 0) seen.by.assign(triangles_.size(), 0), seen.query = 1;
+  seen.nextQuery(triangles_.size());
   auto keep = [&](std::uint32_t g) {
     if (apart(out.box, boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
     out.boxes.push_back(boxes_[g]);
@@ -245,7 +245,7 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
     return count;
   }
   SeenMarks& seen = seen_.local();
-  if (seen.by.size() != triangles_.size() || ++seen.query == 0) seen.by.assign(triangles_.size(), 0), seen.query = 1;
+  seen.nextQuery(triangles_.size());
   auto test = [&](std::uint32_t g) {
     if (apart(box, boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
     count += crosses(g);

@@ -122,6 +122,9 @@ class StarMover {
   struct SeenMarks {
     std::vector<std::uint32_t> by;
     std::uint32_t query = 0;
+    void nextQuery(std::size_t faces) {
+      if (by.size() != faces || ++query == 0) by.assign(faces, 0), query = 1;
+    }
   };
   mutable tbb::enumerable_thread_specific<SeenMarks> seen_;
 };

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/tuning.h"
 #include "geometry/surface_hit.h"
 
 namespace sdm {
@@ -21,6 +22,11 @@ class TriangleScene {
 
   /// Moves the vertices (same count) and refits the hierarchy.
   void updatePositions(std::span<const glm::vec3> positions);
+
+  /// The search radius that still finds a face known to lie `distance` away.
+  static float radiusReaching(float distance) {
+    return distance * tuning::kSearchBallSlack + std::numeric_limits<float>::min();
+  }
 
   /// Closest point on the mesh within maxDistance (invalid hit if none).
   SurfaceHit closestPoint(const glm::vec3& query,

@@ -192,15 +192,19 @@ TargetPoint TargetSurface::closest(const glm::vec3& query) const {
   return fromHit(query, hit.face, hit.bary, hit.point);
 }
 
-TargetPoint TargetSurface::closestNear(const glm::vec3& query, std::span<const std::uint32_t> nearFaces) const {
-  if (isPointCloud() || nearFaces.empty()) return closest(query);
+float TargetSurface::distanceToFaces(const glm::vec3& query, std::span<const std::uint32_t> faces) const {
   float nearest = std::numeric_limits<float>::infinity();
-  for (std::uint32_t f : nearFaces) {
+  for (std::uint32_t f : faces) {
     const glm::uvec3 t = triangles_[f];
     nearest = std::min(nearest, closestPointOnTriangle(query, positions_[t.x], positions_[t.y], positions_[t.z]).distanceSquared);
   }
-  // Slack for rounding in the search's ball test; a miss falls back to the whole target.
-  const SurfaceHit hit = scene_->closestPoint(query, std::sqrt(nearest) * 1.001f + 1e-30f);
+  return std::sqrt(nearest);
+}
+
+TargetPoint TargetSurface::closestNear(const glm::vec3& query, std::span<const std::uint32_t> nearFaces) const {
+  if (isPointCloud() || nearFaces.empty()) return closest(query);
+  // A miss (rounding) falls back to the whole target.
+  const SurfaceHit hit = scene_->closestPoint(query, TriangleScene::radiusReaching(distanceToFaces(query, nearFaces)));
   if (!hit.valid) return closest(query);
   return fromHit(query, hit.face, hit.bary, hit.point);
 }
