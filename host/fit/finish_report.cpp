@@ -33,7 +33,7 @@ nlohmann::json FinishReport::toJson() const {
     j["flip_repair"] = {{"flipped_before", r.flips->flippedBefore},         {"flipped_after", r.flips->flippedAfter},
                         {"intersecting_before", r.flips->intersectingBefore}, {"intersecting_after", r.flips->intersectingAfter},
                         {"moves", r.flips->moves},                           {"rounds", r.flips->rounds},
-                        {"seconds", r.flips->seconds}};
+                        {"passed_over", r.flips->passedOver},                {"seconds", r.flips->seconds}};
   if (r.coverage)
     j["coverage_repair"] = {{"samples", r.coverage->samples},   {"uncovered_before", r.coverage->uncoveredBefore},
                             {"uncovered_after", r.coverage->uncoveredAfter}, {"moves", r.coverage->moves},

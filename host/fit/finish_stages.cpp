@@ -34,6 +34,7 @@ void addFlipPass(std::optional<FlipRepairResult>& total, const FlipRepairResult&
   total->flippedAfter = pass.flippedAfter, total->intersectingAfter = pass.intersectingAfter;
   total->remaining = pass.remaining;
   total->moves += pass.moves, total->rounds += pass.rounds, total->seconds += pass.seconds;
+  total->passedOver += pass.passedOver;
 }
 
 void addCoveragePass(std::optional<CoverageRepairResult>& total, const CoverageRepairResult& pass) {

@@ -8,6 +8,7 @@
 #include "core/stopwatch.h"
 #include "core/tuning.h"
 #include "fit/star_mover.h"
+#include "fit/unchanged_stars.h"
 #include "geometry/self_intersection.h"
 #include "geometry/triangle_scene.h"
 
@@ -19,7 +20,12 @@ using glm::dvec3;
 // Tries the star's candidate points; keeps the first of the best that lowers the badness of v's
 // faces and keeps them positive on the sphere. The candidates are measured side by side, each
 // against the badness now (below it, the measure is exact), and then compared in their order.
-bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
+// `read`: the box of every place the try looked at (v, its ring, the candidates, and where v
+// went): a move outside it cannot change the try's outcome.
+bool improve(StarMover& mover, const LiftedMesh& mesh, const MeshTopology& topology, std::uint32_t v, OutwardBox& read) {
+  read = OutwardBox{};
+  read.add(mesh.surface[v]);
+  for (std::uint32_t u : topology.ring(v)) read.add(mesh.surface[u]);
   const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face);
   if (current <= 0.0) return false;
   const std::vector<dvec3> candidates = mover.starCandidates(v);
@@ -36,6 +42,7 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
     if (positive[i]) places.push_back(lifted[i]);
   StarMover::Neighbourhood near;
   mover.gatherAround(v, places, near);
+  read.add(near.box);
   std::vector<double> badness(candidates.size(), current);
   tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t i) {
     if (positive[i]) badness[i] = mover.badnessAround(v, lifted[i], at[i].face, current, nullptr, &near);
@@ -46,6 +53,7 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
     if (badness[i] < best - 1e-9) best = badness[i], chosen = i;
   if (chosen == candidates.size()) return false;
   mover.moveTo(v, candidates[chosen], at[chosen]);
+  read.add(mesh.surface[v]);
   return true;
 }
 
@@ -79,7 +87,7 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v)
 
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
                              const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
-                             RepairMoves moves, ProgressSink* progress) {
+                             RepairMoves moves, ProgressSink* progress, RetriedStars skip) {
   const auto started = std::chrono::steady_clock::now();
   FlipRepairResult result;
   StarMover mover(atlas, topology, triangles, target, mesh);
@@ -94,6 +102,7 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
   result.flippedBefore = flipped.size();
   result.intersectingBefore = crossing.size();
   mover.countCrossings(true);
+  UnchangedStars unchanged(mesh.surface.size());
   for (; result.rounds < rounds && !(flipped.empty() && crossing.empty()); ++result.rounds) {
     if (progress) progress->step("flip repair", double(result.rounds) / double(rounds));
     // The vertices of flipped and intersecting faces and their neighbours, in ascending order
@@ -110,12 +119,24 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     std::vector<std::uint32_t> touched;  // faces of the vertices that moved
-    for (std::uint32_t v : vertices)
-      if ((fixed.empty() || !fixed[v]) &&
-          (moves == RepairMoves::onSphere ? improve(mover, mesh, v) : improveOnSurface(mover, mesh, v))) {
+    for (std::uint32_t v : vertices) {
+      if (!fixed.empty() && fixed[v]) continue;
+      bool movedNow = false;
+      if (moves == RepairMoves::onSurface) {
+        movedNow = improveOnSurface(mover, mesh, v);
+      } else if (skip == RetriedStars::skipUnchanged && unchanged.unchanged(v, topology.ring(v))) {
+        ++result.passedOver;
+      } else {
+        OutwardBox read;
+        movedNow = improve(mover, mesh, topology, v, read);
+        if (movedNow) unchanged.moved(v, read);
+        else unchanged.failed(v, read);
+      }
+      if (movedNow) {
         ++result.moves;
         for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
       }
+    }
     if (touched.empty()) break;
     scene.updatePositions(current());
     // Only faces that moved can have changed: they are measured again, the rest kept.

@@ -23,6 +23,7 @@ struct FlipRepairResult {
   std::size_t intersectingBefore = 0, intersectingAfter = 0;  // self-intersecting face pairs
   std::vector<std::uint32_t> remaining;  // faces still flipped, degenerate or crossing another, ascending
   std::size_t moves = 0;
+  std::size_t passedOver = 0;  // tries of vertices whose last try found nothing and nothing near has moved since
   int rounds = 0;
   double seconds = 0.0;
 };
@@ -34,10 +35,16 @@ struct FlipRepairResult {
 /// the sphere, so this is the last step, for faces the sphere's moves cannot mend.
 enum class RepairMoves { onSphere, onSurface };
 
+/// Whether a pass tries again a vertex whose last try found nothing although nothing it looked at
+/// has moved since (unchanged_stars.h): it would find nothing again, so the repair passes over it;
+/// trying every vertex is for checking that passing over changes nothing.
+enum class RetriedStars { skipUnchanged, tryAll };
+
 /// Up to `rounds` passes over the vertices of flipped and intersecting faces (vertices with `fixed`
 /// set stay). `progress`, when given, hears of each pass (and may stop the fit there by throwing).
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
                              const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
-                             RepairMoves moves = RepairMoves::onSphere, ProgressSink* progress = nullptr);
+                             RepairMoves moves = RepairMoves::onSphere, ProgressSink* progress = nullptr,
+                             RetriedStars skip = RetriedStars::skipUnchanged);
 
 }  // namespace sdm

@@ -42,23 +42,6 @@ double faceBadness(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, c
   return sliver + (cosine > 0.0 ? std::max(0.0, kBadnessMarginCosine - cosine) : 1.0 + kBadnessMarginCosine - cosine);
 }
 
-// A double box rounded outward to float: float boxes apart are apart in double too.
-float roundedDown(double x) {
-  const float f = float(x);
-  return double(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-float roundedUp(double x) {
-  const float f = float(x);
-  return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
-StarMover::FloatBox outwardBox(const dvec3& low, const dvec3& high) {
-  return {{roundedDown(low.x), roundedDown(low.y), roundedDown(low.z)}, {roundedUp(high.x), roundedUp(high.y), roundedUp(high.z)}};
-}
-bool apart(const StarMover::FloatBox& p, const StarMover::FloatBox& q) {
-  return p.high.x < q.low.x || p.high.y < q.low.y || p.high.z < q.low.z || q.high.x < p.low.x || q.high.y < p.low.y ||
-         q.high.z < p.low.z;
-}
-
 // Slack of a grid query: the grid holds the faces where they were gridded, up to float rounding.
 float gridPad(const glm::vec3& low, const glm::vec3& high) {
   return 1e-5f * (1.0f + std::max({std::fabs(low.x), std::fabs(low.y), std::fabs(low.z), std::fabs(high.x),
@@ -182,7 +165,7 @@ void StarMover::moveTo(std::uint32_t v, const dvec3& y, const AtlasPoint& at) {
 void StarMover::rebox(std::uint32_t face) {
   const glm::uvec3 t = triangles_[face];
   const dvec3 &a = mesh_.surface[t.x], &b = mesh_.surface[t.y], &c = mesh_.surface[t.z];
-  boxes_[face] = outwardBox(glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c)));
+  boxes_[face] = OutwardBox::around(glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c)));
 }
 
 void StarMover::countCrossings(bool on) {
@@ -204,13 +187,13 @@ void StarMover::gatherAround(std::uint32_t v, std::span<const glm::vec3> places,
   dvec3 low(std::numeric_limits<double>::infinity()), high(-std::numeric_limits<double>::infinity());
   for (const glm::vec3& p : places) low = glm::min(low, dvec3(p)), high = glm::max(high, dvec3(p));
   for (std::uint32_t u : topology_.ring(v)) low = glm::min(low, mesh_.surface[u]), high = glm::max(high, mesh_.surface[u]);
-  out.box = outwardBox(low, high);
+  out.box = OutwardBox::around(low, high);
   out.boxes.clear();
   out.faces.clear();
   SeenMarks& seen = seen_.local();
   seen.nextQuery(triangles_.size());
   auto keep = [&](std::uint32_t g) {
-    if (apart(out.box, boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
+    if (!out.box.meets(boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
     out.boxes.push_back(boxes_[g]);
     out.faces.push_back(g);
   };
@@ -225,7 +208,7 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
   const dvec3 da(a), db(b), dc(c);
   const dvec3 low = glm::min(da, glm::min(db, dc)), high = glm::max(da, glm::max(db, dc));
   std::size_t count = 0;
-  const FloatBox box = outwardBox(low, high);
+  const OutwardBox box = OutwardBox::around(low, high);
   auto crosses = [&](std::uint32_t g) {
     const glm::uvec3 s = triangles_[g];
     bool shares = false;
@@ -241,13 +224,13 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
   if (near) {
     // Gathered once for the star: each face there once, its box beside it.
     for (std::size_t i = 0; i < near->faces.size(); ++i)
-      if (!apart(box, near->boxes[i])) count += crosses(near->faces[i]);
+      if (box.meets(near->boxes[i])) count += crosses(near->faces[i]);
     return count;
   }
   SeenMarks& seen = seen_.local();
   seen.nextQuery(triangles_.size());
   auto test = [&](std::uint32_t g) {
-    if (apart(box, boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
+    if (!box.meets(boxes_[g]) || std::exchange(seen.by[g], seen.query) == seen.query) return;
     count += crosses(g);
   };
   // A face that meets this one has its box overlapping this box: it is gridded where it is now,

@@ -13,6 +13,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "geometry/face_box_grid.h"
+#include "geometry/outward_box.h"
 #include "geometry/mesh_topology.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"
@@ -48,16 +49,10 @@ class StarMover {
 
   /// Every face that may cross a face of v's star while v stays within the box of `places`:
   /// gathered once, then what badnessAround tests its candidates against.
-  struct FloatBox {
-    glm::vec3 low, high;
-  };
   struct Neighbourhood {
-    FloatBox box;  // of the ring and the places: v anywhere inside, its faces stay inside
-    bool holds(const glm::vec3& p) const {
-      return box.low.x <= p.x && box.low.y <= p.y && box.low.z <= p.z && p.x <= box.high.x && p.y <= box.high.y &&
-             p.z <= box.high.z;
-    }
-    std::vector<FloatBox> boxes;
+    OutwardBox box;  // of the ring and the places: v anywhere inside, its faces stay inside
+    bool holds(const glm::vec3& p) const { return box.holds(p); }
+    std::vector<OutwardBox> boxes;
     std::vector<std::uint32_t> faces;
   };
   void gatherAround(std::uint32_t v, std::span<const glm::vec3> places, Neighbourhood& out) const;
@@ -115,7 +110,7 @@ class StarMover {
   std::vector<std::uint32_t> movedFaces_;
   // Every face's box where it is now, rounded outward to float: a face whose box this one misses
   // misses it in double too, and is passed over before anything else of it is read.
-  std::vector<FloatBox> boxes_;
+  std::vector<OutwardBox> boxes_;
   void rebox(std::uint32_t face);
   // Per face, the query that last saw it (a query may meet one face more than once); one set per
   // thread, so that candidates can be measured side by side.
