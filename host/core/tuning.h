@@ -183,18 +183,28 @@ inline constexpr double kCoverageFaceReachShare = 0.002;
 /// Share of the diagonal up to which the coverage repair counts a distance (a face farther off is
 /// as bad as one this far: the search stays local).
 inline constexpr double kCoverageDistanceCapShare = 0.05;
-/// Local refinements (count) tried around faces the flip repair leaves bad.
-inline constexpr int kRefinePasses = 6;
-/// Refinements in a row (count) that leave no fewer bad faces after which no more are tried.
-inline constexpr int kRefineStalePasses = 3;
-/// Rings (count) of the first refinement region; later passes cycle through +2 and +4 rings,
-/// since which size mends a spot depends on how far its bad faces reach.
+/// Local refinements (count) tried around faces the flip repair leaves bad. Each pass tries
+/// another region, shrink and sweep count (below), since which of them mends a spot depends on
+/// how far its bad faces reach and how crowded it is; twelve passes try every combination once.
+inline constexpr int kRefinePasses = 12;
+/// Refinements in a row (count) that leave no fewer bad faces after which no more are tried:
+/// half the combinations, so that a spot no region size mends ends the search.
+inline constexpr int kRefineStalePasses = 6;
+/// Rings (count) of the first refinement region; passes cycle through it and the extra rings
+/// below, since which size mends a spot depends on how far its bad faces reach.
 inline constexpr int kRefineRings = 3;
-/// Area (share of the reference) of the refined faces on the first pass; every other pass halves
-/// it again.
+/// Rings (count) added to kRefineRings on the passes of each cycle of three.
+inline constexpr std::array<int, 3> kRefineExtraRings = {0, 2, 5};
+/// Area (share of the reference) of the refined faces on the first three passes; the next three
+/// halve it again, for spots where a quarter does not draw in enough vertices.
 inline constexpr double kRefineShrink = 0.25;
-/// Relaxation sweeps (count) of a local refinement's region.
+/// Relaxation sweeps (count) of a local refinement's region on the first six passes.
 inline constexpr int kRefineSweeps = 10;
+/// Times kRefineSweeps on the last six passes: a crowded spot needs longer to draw vertices in.
+inline constexpr int kRefineLongSweepsFactor = 3;
+/// Faces left bad (count) above which the passes with long sweeps are not tried: with a few
+/// spots left, mending them spares a whole retry; with more, a retry is needed anyway.
+inline constexpr std::size_t kRefineLongPassMaxBadFaces = 40;
 /// Area weight of a local refinement's relaxation, times the finish's own: size counts more than
 /// shape there.
 inline constexpr double kRefineAreaWeight = 4.0;

@@ -207,17 +207,17 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
   if (!flipsOn) return out;
 
   // Faces still bad where the template is too coarse for the target: smaller faces around them,
-  // tried a few ways; a pass is kept only if it leaves fewer bad faces.
+  // tried in several combinations of region, shrink and sweeps; a pass is kept only if it leaves
+  // fewer bad faces.
   RefinementStage& refinement = out.refinement.emplace();
   std::vector<std::uint8_t> refined(n, 0);  // vertices that kept passes moved
   const auto refineStarted = Clock::now();
   for (int pass = 0, stale = 0;
        pass < options.refinePasses && !out.flips->remaining.empty() && stale < tuning::kRefineStalePasses; ++pass) {
+    const LocalRefinement local = refinementForPass(pass);
+    if (local.sweeps > tuning::kRefineSweeps && out.badFaces() > tuning::kRefineLongPassMaxBadFaces) break;
     const LiftedMesh before = mesh;
     const FlipRepairResult kept = *out.flips;
-    LocalRefinement local;
-    local.rings = tuning::kRefineRings + 2 * (pass % 3);
-    local.shrink = tuning::kRefineShrink / double(1 + pass % 2);
     const std::vector<std::uint8_t> region =
         refineAround(problem.atlas, problem.topology, problem.triangles, referenceAt(problem, mesh), out.flips->remaining,
                      pinned, local, relaxOptions(options), mesh, progress);

@@ -7,6 +7,15 @@
 
 namespace sdm {
 
+LocalRefinement refinementForPass(int pass) {
+  const int ringsCount = int(tuning::kRefineExtraRings.size());
+  LocalRefinement local;
+  local.rings = tuning::kRefineRings + tuning::kRefineExtraRings[std::size_t(pass % ringsCount)];
+  local.shrink = tuning::kRefineShrink / double(1 + (pass / ringsCount) % 2);
+  local.sweeps = tuning::kRefineSweeps * ((pass / (2 * ringsCount)) % 2 ? tuning::kRefineLongSweepsFactor : 1);
+  return local;
+}
+
 std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology,
                                        std::span<const glm::uvec3> triangles, ReferenceShapes reference,
                                        std::span<const std::uint32_t> badFaces, std::span<const std::uint8_t> fixed,

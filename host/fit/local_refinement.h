@@ -24,6 +24,10 @@ struct LocalRefinement {
   double areaWeight = tuning::kRefineAreaWeight;  // times the relaxation's own
 };
 
+/// The refinement tried on pass `pass` (from 0) of the finish: the region sizes cycle fastest,
+/// then the shrink, then the sweep count, so that twelve passes try every combination once.
+LocalRefinement refinementForPass(int pass);
+
 /// `fixed` vertices stay wherever they are. Returns which vertices were free to move.
 std::vector<std::uint8_t> refineAround(const SphericalAtlas& atlas, const MeshTopology& topology,
                                        std::span<const glm::uvec3> triangles, ReferenceShapes reference,

@@ -5,6 +5,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <set>
+#include <tuple>
+
 #include "core/progress.h"
 #include "fit/local_refinement.h"
 #include "param/sphere_embedding.h"
@@ -70,4 +73,28 @@ TEST_CASE("local refinement shrinks the faces around bad ones and holds the rest
   // Still on the target.
   for (std::size_t v = 0; v < mesh.sphere.size(); ++v)
     REQUIRE(glm::length(mesh.surface[v] - atlas.lift(atlas.locate(mesh.sphere[v], mesh.at[v].face))) < 1e-9);
+}
+
+TEST_CASE("the finish's refinement passes try every region, shrink and sweep count once", "[fit][repair]") {
+  std::set<std::tuple<int, double, int>> tried;
+  std::set<int> rings, sweeps;
+  std::set<double> shrinks;
+  for (int pass = 0; pass < tuning::kRefinePasses; ++pass) {
+    const LocalRefinement local = refinementForPass(pass);
+    tried.insert({local.rings, local.shrink, local.sweeps});
+    rings.insert(local.rings), shrinks.insert(local.shrink), sweeps.insert(local.sweeps);
+    CHECK(local.rings >= tuning::kRefineRings);
+    CHECK(local.shrink > 0.0);
+    CHECK(local.shrink <= tuning::kRefineShrink);
+  }
+  CHECK(rings.size() == tuning::kRefineExtraRings.size());
+  CHECK(shrinks.size() == 2);
+  CHECK(sweeps.size() == 2);
+  CHECK(tried.size() == rings.size() * shrinks.size() * sweeps.size());
+  CHECK(tried.size() == std::size_t(tuning::kRefinePasses));
+  // The first pass is the plain one, and later passes cycle through the same combinations.
+  CHECK(refinementForPass(0).rings == tuning::kRefineRings);
+  CHECK(refinementForPass(0).shrink == tuning::kRefineShrink);
+  CHECK(refinementForPass(0).sweeps == tuning::kRefineSweeps);
+  CHECK(refinementForPass(tuning::kRefinePasses).rings == refinementForPass(0).rings);
 }
