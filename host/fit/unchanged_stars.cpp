@@ -11,7 +11,7 @@ void UnchangedStars::failed(std::uint32_t v, const OutwardBox& read) {
 void UnchangedStars::moved(std::uint32_t v, const OutwardBox& swept) {
   lastMove_[v] = moves_.size();
   failedAt_[v] = kNone;
-  moves_.push_back({v, swept});
+  moves_.push_back(swept);
 }
 
 bool UnchangedStars::unchanged(std::uint32_t v, std::span<const std::uint32_t> ring) {
@@ -20,7 +20,7 @@ bool UnchangedStars::unchanged(std::uint32_t v, std::span<const std::uint32_t> r
     if (lastMove_[u] != kNone && lastMove_[u] >= failedAt_[v]) return failedAt_[v] = kNone, false;
   // Each move is compared with v's box once: the moves already passed are remembered.
   for (std::size_t m = checkedUpTo_[v]; m < moves_.size(); ++m)
-    if (moves_[m].swept.meets(read_[v])) return failedAt_[v] = kNone, false;
+    if (moves_[m].meets(read_[v])) return failedAt_[v] = kNone, false;
   checkedUpTo_[v] = moves_.size();
   return true;
 }

@@ -28,15 +28,11 @@ class UnchangedStars {
 
  private:
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-  struct Move {
-    std::uint32_t vertex;
-    OutwardBox swept;
-  };
   std::vector<std::size_t> failedAt_;    // per vertex: moves_.size() when its try failed, or kNone
   std::vector<std::size_t> checkedUpTo_;  // per vertex: moves before this index are known not to touch it
   std::vector<OutwardBox> read_;
   std::vector<std::size_t> lastMove_;  // per vertex: index of its last move, or kNone
-  std::vector<Move> moves_;
+  std::vector<OutwardBox> moves_;  // what each move swept, in order
 };
 
 }  // namespace sdm

@@ -45,11 +45,11 @@ inline constexpr NumberRange kFinishLambda{0, 1000, false};
 /// Selections per vertex of the learning on the sphere, -1 automatic (4 with curvature density,
 /// else none); the product is capped like eta0's.
 inline constexpr NumberRange kFinishSphereEta{0, 1000, false, -1};
-/// Passes of the coverage repair (default 10); each is one pass over the target's samples.
+/// Passes of the coverage repair (default tuning::kCoverageRepairRounds); each is one pass over the target's samples.
 inline constexpr NumberRange kFinishCoverageRounds{0, 1000, true};
-/// Local refinements around faces left bad (default 6).
+/// Local refinements around faces left bad (default tuning::kRefinePasses).
 inline constexpr NumberRange kFinishRefinePasses{0, 1000, true};
-/// Attempts of the whole finish again (default 2): each is a finish's time.
+/// Attempts of the whole finish again (default tuning::kFinishRetries): each is a finish's time.
 inline constexpr NumberRange kFinishRetries{0, 100, true};
 
 // ---- sdm batch ----
