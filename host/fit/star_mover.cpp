@@ -87,6 +87,19 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::ui
   }
   if (!crossings_) return sum;
   if (near && !near->holds(moved)) near = nullptr;
+  // Of the gathered faces, those that may meet the star's faces with v at `moved` (the star's box
+  // holds every face's): one pass over the list for the star instead of one per face.
+  thread_local Neighbourhood meeting;
+  if (near) {
+    meeting.box = OutwardBox{};
+    meeting.box.add(dvec3(moved));
+    for (std::uint32_t u : topology_.ring(v)) meeting.box.add(mesh_.surface[u]);
+    meeting.faces.clear();
+    meeting.boxes.clear();
+    for (std::size_t i = 0; i < near->faces.size(); ++i)
+      if (meeting.box.meets(near->boxes[i])) meeting.faces.push_back(near->faces[i]), meeting.boxes.push_back(near->boxes[i]);
+    near = &meeting;
+  }
   for (std::uint32_t f : faces) {
     if (sum >= bound) return sum;
     const glm::uvec3 t = triangles_[f];
