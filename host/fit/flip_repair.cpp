@@ -58,8 +58,12 @@ bool improve(StarMover& mover, const LiftedMesh& mesh, const MeshTopology& topol
 }
 
 // The same over target points near v's ring, sphere positivity not asked: kept only if no more
-// of v's faces are flipped or crossing.
-bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v) {
+// of v's faces are flipped or crossing. `read` as for improve.
+bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, const MeshTopology& topology, std::uint32_t v,
+                      OutwardBox& read) {
+  read = OutwardBox{};
+  read.add(mesh.surface[v]);
+  for (std::uint32_t u : topology.ring(v)) read.add(mesh.surface[u]);
   StarMover::Defects now;
   const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &now);
   if (current <= 0.0) return false;
@@ -70,6 +74,7 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v)
   for (const AtlasPoint& at : candidates) lifted.push_back(mover.lift(at));
   StarMover::Neighbourhood near;
   mover.gatherAround(v, lifted, near);
+  read.add(near.box);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const AtlasPoint& at = candidates[i];
     const glm::vec3& p = lifted[i];
@@ -80,6 +85,7 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, std::uint32_t v)
   }
   if (best >= current) return false;
   mover.moveTo(v, bestAt);
+  read.add(mesh.surface[v]);
   return true;
 }
 
@@ -121,21 +127,20 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
     std::vector<std::uint32_t> touched;  // faces of the vertices that moved
     for (std::uint32_t v : vertices) {
       if (!fixed.empty() && fixed[v]) continue;
-      bool movedNow = false;
-      if (moves == RepairMoves::onSurface) {
-        movedNow = improveOnSurface(mover, mesh, v);
-      } else if (skip == RetriedStars::skipUnchanged && unchanged.unchanged(v, topology.ring(v))) {
+      if (skip == RetriedStars::skipUnchanged && unchanged.unchanged(v, topology.ring(v))) {
         ++result.passedOver;
-      } else {
-        OutwardBox read;
-        movedNow = improve(mover, mesh, topology, v, read);
-        if (movedNow) unchanged.moved(v, read);
-        else unchanged.failed(v, read);
+        continue;
       }
-      if (movedNow) {
-        ++result.moves;
-        for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
+      OutwardBox read;
+      const bool movedNow = moves == RepairMoves::onSphere ? improve(mover, mesh, topology, v, read)
+                                                           : improveOnSurface(mover, mesh, topology, v, read);
+      if (!movedNow) {
+        unchanged.failed(v, read);
+        continue;
       }
+      unchanged.moved(v, read);
+      ++result.moves;
+      for (std::uint32_t f : topology.faces(v)) touched.push_back(f);
     }
     if (touched.empty()) break;
     scene.updatePositions(current());

@@ -72,7 +72,7 @@ TEST_CASE("a failed try stays unchanged until its ring moves or a move touches t
   CHECK(stars.unchanged(0, ringOf0) == false);  // 5 moved inside 0's box
 }
 
-TEST_CASE("the flip repair passing over unchanged stars moves what trying every star moves", "[fit][repair]") {
+TEST_CASE("the flip repair passing over unchanged stars moves what trying every star moves, on the sphere and on the target", "[fit][repair]") {
   // A level-3 icosphere lifted onto CGAL's cow through the cow's sphere map, with no relaxation:
   // far too coarse for the legs and the tail, so dozens of faces come out flipped and crossing.
   // Every third vertex is held, so that some spots cannot be mended and their tries fail again
@@ -91,12 +91,13 @@ TEST_CASE("the flip repair passing over unchanged stars moves what trying every 
 
   std::vector<std::uint8_t> held(start.sphere.size(), 0);
   for (std::size_t v = 0; v < held.size(); v += 3) held[v] = 1;
+  const RepairMoves moves = GENERATE(RepairMoves::onSphere, RepairMoves::onSurface);
   LiftedMesh skipping = start, trying = start;
   const FlipRepairResult a = repairFlips(atlas, topology, sphere.triangles, target, held, skipping, tuning::kFlipRepairRounds,
-                                         RepairMoves::onSphere, nullptr, RetriedStars::skipUnchanged);
+                                         moves, nullptr, RetriedStars::skipUnchanged);
   const FlipRepairResult b = repairFlips(atlas, topology, sphere.triangles, target, held, trying, tuning::kFlipRepairRounds,
-                                         RepairMoves::onSphere, nullptr, RetriedStars::tryAll);
-  INFO("bad " << a.flippedBefore << "+" << a.intersectingBefore << " -> " << a.flippedAfter << "+" << a.intersectingAfter
+                                         moves, nullptr, RetriedStars::tryAll);
+  INFO((moves == RepairMoves::onSphere ? "on the sphere: " : "on the target: ") << "bad " << a.flippedBefore << "+" << a.intersectingBefore << " -> " << a.flippedAfter << "+" << a.intersectingAfter
               << ", moves " << a.moves << ", passed over " << a.passedOver);
   REQUIRE(a.flippedBefore + a.intersectingBefore >= 20);
   CHECK(a.moves > 20);
@@ -108,6 +109,7 @@ TEST_CASE("the flip repair passing over unchanged stars moves what trying every 
   CHECK(a.intersectingAfter == b.intersectingAfter);
   CHECK(a.remaining == b.remaining);
   std::size_t different = 0;
-  for (std::size_t v = 0; v < start.sphere.size(); ++v) different += skipping.sphere[v] != trying.sphere[v];
+  for (std::size_t v = 0; v < start.sphere.size(); ++v)
+    different += skipping.sphere[v] != trying.sphere[v] || skipping.surface[v] != trying.surface[v];
   CHECK(different == 0);
 }
