@@ -148,7 +148,7 @@ inline constexpr double kCrossingGridCellExtents = 1.0;
 /// Faces moved since the crossing grid was built beyond which it is built again, per square root
 /// of the mesh's face count (dimensionless): every crossing query also tests the moved faces, and
 /// a rebuild costs in proportion to all faces, so the cheapest interval grows with their root.
-inline constexpr double kCrossingGridMovedFacesPerRoot = 0.5;
+inline constexpr double kCrossingGridMovedFacesPerRoot = 2.0;
 /// Factor (dimensionless) on a known upper bound of a point's distance to a mesh when it is used as
 /// the radius of a closest-point search: Embree's ball test rounds, and the face at that distance
 /// must still be visited.
