@@ -195,12 +195,12 @@ inline constexpr int kRefineStalePasses = 6;
 inline constexpr int kRefineRings = 3;
 /// Rings (count) added to kRefineRings on the passes of each cycle of three.
 inline constexpr std::array<int, 3> kRefineExtraRings = {0, 2, 5};
-/// Area (share of the reference) of the refined faces on the first three passes; the next three
-/// halve it again, for spots where a quarter does not draw in enough vertices.
+/// Area (share of the reference) of the refined faces on passes 0-2 and 6-8; passes 3-5 and
+/// 9-11 halve it again, for spots where a quarter does not draw in enough vertices.
 inline constexpr double kRefineShrink = 0.25;
-/// Relaxation sweeps (count) of a local refinement's region on the first six passes.
+/// Relaxation sweeps (count) of a local refinement's region on passes 0-5.
 inline constexpr int kRefineSweeps = 10;
-/// Times kRefineSweeps on the last six passes: a crowded spot needs longer to draw vertices in.
+/// Times kRefineSweeps on passes 6-11: a crowded spot needs longer to draw vertices in.
 inline constexpr int kRefineLongSweepsFactor = 3;
 /// Faces left bad (count) above which the passes with long sweeps are not tried: with a few
 /// spots left, mending them spares a whole retry; with more, a retry is needed anyway.
