@@ -10,6 +10,7 @@
 
 #include "fit/fit_support.h"
 #include "fit/flip_repair.h"
+#include "fit/lifted_sphere.h"
 #include "fit/star_mover.h"
 #include "geometry/self_intersection.h"
 #include "geometry/triangle_scene.h"
@@ -63,18 +64,14 @@ TEST_CASE("the last repair, on the target, mends a fold and adds no flipped or c
   // Target: an ellipsoid, mapped to the sphere radially; template: a level-3 icosphere lifted onto
   // it, with one vertex pushed past its neighbour so that the faces around it fold over.
   const Mesh ellipsoid = makePrimitive(parsePrimitiveSpec("ellipsoid"));
-  std::vector<glm::dvec3> targetSphere;
-  for (const glm::vec3& p : ellipsoid.positions) targetSphere.push_back(glm::normalize(glm::dvec3(p)));
-  const SphericalAtlas atlas(ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, targetSphere);
+  const SphericalAtlas atlas(ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, test::radialSphere(ellipsoid.positions));
   const TargetSurface target(ellipsoid.positions, ellipsoid.triangles, nullptr, 0, 1);
   const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
   const MeshTopology topology(sphere.positions.size(), sphere.triangles);
-  LiftedMesh mesh;
-  for (const glm::vec3& p : sphere.positions) mesh.sphere.push_back(glm::normalize(glm::dvec3(p)));
+  std::vector<glm::dvec3> directions = test::radialSphere(sphere.positions);
   const std::uint32_t pushed = 0, past = topology.ring(pushed)[0];
-  mesh.sphere[pushed] = glm::normalize(mesh.sphere[past] + 0.7 * (mesh.sphere[past] - mesh.sphere[pushed]));
-  for (const glm::dvec3& y : mesh.sphere) mesh.at.push_back(atlas.locateAnywhere(y));
-  liftAll(atlas, mesh);
+  directions[pushed] = glm::normalize(directions[past] + 0.7 * (directions[past] - directions[pushed]));
+  LiftedMesh mesh = test::liftedOnto(atlas, std::move(directions));
   const auto surfacePositions = [&] {
     std::vector<glm::vec3> out;
     for (const glm::dvec3& z : mesh.surface) out.emplace_back(z);
@@ -162,20 +159,12 @@ namespace {
 // side: the stars there cross many faces.
 struct PushedThrough {
   Mesh ellipsoid = makePrimitive(parsePrimitiveSpec("ellipsoid"));
-  std::vector<glm::dvec3> targetSphere = [&] {
-    std::vector<glm::dvec3> out;
-    for (const glm::vec3& p : ellipsoid.positions) out.push_back(glm::normalize(glm::dvec3(p)));
-    return out;
-  }();
-  SphericalAtlas atlas{ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, targetSphere};
+  SphericalAtlas atlas{ellipsoid.positions, ellipsoid.normals, ellipsoid.triangles, test::radialSphere(ellipsoid.positions)};
   TargetSurface target{ellipsoid.positions, ellipsoid.triangles, nullptr, 0, 1};
   Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
   MeshTopology topology{sphere.positions.size(), sphere.triangles};
   LiftedMesh mesh = [&] {
-    LiftedMesh out;
-    for (const glm::vec3& p : sphere.positions) out.sphere.push_back(glm::normalize(glm::dvec3(p)));
-    for (const glm::dvec3& y : out.sphere) out.at.push_back(atlas.locateAnywhere(y));
-    liftAll(atlas, out);
+    LiftedMesh out = test::liftedOnto(atlas, test::radialSphere(sphere.positions));
     for (glm::dvec3& z : out.surface)
       if (z.z > 0.3) z.z -= 1.2;
     return out;

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "core/progress.h"
+#include "fit/lifted_sphere.h"
 #include "fit/local_refinement.h"
 #include "param/sphere_embedding.h"
 #include "primitives/primitives.h"
@@ -26,9 +27,7 @@ double sphericalArea(const LiftedMesh& mesh, const glm::uvec3& t) {
 TEST_CASE("local refinement shrinks the faces around bad ones and holds the rest", "[fit][repair]") {
   // Target: an ellipsoid, mapped to the sphere radially (one-to-one: it is star-shaped).
   const Mesh target = makePrimitive(parsePrimitiveSpec("ellipsoid"));
-  std::vector<glm::dvec3> targetSphere;
-  for (const glm::vec3& p : target.positions) targetSphere.push_back(glm::normalize(glm::dvec3(p)));
-  const SphericalAtlas atlas(target.positions, target.normals, target.triangles, targetSphere);
+  const SphericalAtlas atlas(target.positions, target.normals, target.triangles, test::radialSphere(target.positions));
   double targetArea = 0.0;
   for (const glm::uvec3& t : target.triangles)
     targetArea += 0.5 * glm::length(glm::cross(target.positions[t.y] - target.positions[t.x], target.positions[t.z] - target.positions[t.x]));
@@ -36,10 +35,7 @@ TEST_CASE("local refinement shrinks the faces around bad ones and holds the rest
   // Template: a level-3 icosphere on the same sphere, lifted onto the ellipsoid.
   const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
   const MeshTopology topology(sphere.positions.size(), sphere.triangles);
-  LiftedMesh mesh;
-  for (const glm::vec3& p : sphere.positions) mesh.sphere.push_back(glm::normalize(glm::dvec3(p)));
-  for (const glm::dvec3& y : mesh.sphere) mesh.at.push_back(atlas.locateAnywhere(y));
-  liftAll(atlas, mesh);
+  LiftedMesh mesh = test::liftedOnto(atlas, test::radialSphere(sphere.positions));
   const ReferenceShapes reference = referenceShapes(sphere.positions, sphere.triangles, targetArea);
 
   const std::uint32_t centre = 0;

@@ -8,6 +8,7 @@
 
 #include "core/progress.h"
 #include "fit/flip_repair.h"
+#include "fit/lifted_sphere.h"
 #include "fit/sphere_maps.h"
 #include "fit/unchanged_stars.h"
 #include "geometry/mesh_topology.h"
@@ -84,10 +85,7 @@ TEST_CASE("the flip repair passing over unchanged stars moves what trying every 
   const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(), map.sphere);
   const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
   const MeshTopology topology(sphere.positions.size(), sphere.triangles);
-  LiftedMesh start;
-  for (const glm::vec3& p : sphere.positions) start.sphere.push_back(glm::normalize(glm::dvec3(p)));
-  for (const glm::dvec3& y : start.sphere) start.at.push_back(atlas.locateAnywhere(y));
-  liftAll(atlas, start);
+  const LiftedMesh start = test::liftedOnto(atlas, test::radialSphere(sphere.positions));
 
   std::vector<std::uint8_t> held(start.sphere.size(), 0);
   for (std::size_t v = 0; v < held.size(); v += 3) held[v] = 1;
