@@ -168,36 +168,40 @@ class StarCoverage {
   void gather(std::uint32_t v) {
     v_ = v;
     star_.clear();
-    ownFace_.clear();
-    for (std::uint32_t f : topology_.faces(v))
-      for (std::uint32_t s : samples_.samplesOf(f)) star_.push_back(s), ownFace_.push_back(f);
+    ownSlot_.clear();
+    const auto faces = topology_.faces(v);
+    for (std::uint32_t i = 0; i < faces.size(); ++i)
+      for (std::uint32_t s : samples_.samplesOf(faces[i])) star_.push_back(s), ownSlot_.push_back(i);
   }
   std::span<const std::uint32_t> samples() const { return star_; }
 
   /// The star's cost with v at `moved`, which lies on target face `movedOn`; stops at `bound`.
   double cost(const glm::vec3& moved, std::uint32_t movedOn, double bound = std::numeric_limits<double>::infinity()) const {
     const auto faces = topology_.faces(v_);
+    // The star's faces with v at `moved`, in the order of `faces` (candidates are measured side by
+    // side: one list per thread).
+    thread_local std::vector<LiftedFace> star;
+    star.resize(faces.size());
     double sum = 0.0;
-    for (std::uint32_t f : faces) {
-      LiftedFace face;
-      face.lastNearest = &lastNearest_[kFacePoints * std::size_t(f)];
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      LiftedFace& face = star[i];
+      face.lastNearest = &lastNearest_[kFacePoints * std::size_t(faces[i])];
       for (int k = 0; k < 3; ++k) {
-        const std::uint32_t u = triangles_[f][k];
+        const std::uint32_t u = triangles_[faces[i]][k];
         face.corner[k] = corner(u, moved);
         face.targetFace[k] = u == v_ ? movedOn : mesh_.at[u].face;
       }
       if ((sum += faceExcess(face, target_, faceReach_, cap_)) >= bound) return sum;
     }
     const float reach2 = float(reach_ * reach_);
-    const auto squaredTo = [&](const glm::vec3& p, std::uint32_t f) {
-      const glm::uvec3 t = triangles_[f];
-      return closestPointOnTriangle(p, corner(t.x, moved), corner(t.y, moved), corner(t.z, moved)).distanceSquared;
+    const auto squaredTo = [](const glm::vec3& p, const LiftedFace& face) {
+      return closestPointOnTriangle(p, face.corner[0], face.corner[1], face.corner[2]).distanceSquared;
     };
     for (std::size_t i = 0; i < star_.size(); ++i) {
       const glm::vec3& p = samples_.point(star_[i]);
       // The face that holds the sample on the sphere is most often its nearest: tried first.
-      float best = squaredTo(p, ownFace_[i]);
-      for (std::size_t k = 0; k < faces.size() && best > reach2; ++k) best = std::min(best, squaredTo(p, faces[k]));
+      float best = squaredTo(p, star[ownSlot_[i]]);
+      for (std::size_t k = 0; k < faces.size() && best > reach2; ++k) best = std::min(best, squaredTo(p, star[k]));
       if (best > reach2 && (sum += sampleArea_ * (std::sqrt(double(best)) - reach_)) >= bound) return sum;
     }
     return sum;
@@ -225,7 +229,7 @@ class StarCoverage {
   double reach_, faceReach_, cap_, sampleArea_;
   std::uint32_t v_ = 0;
   std::vector<std::uint32_t> star_;
-  std::vector<std::uint32_t> ownFace_;  // per gathered sample, the star face that holds it
+  std::vector<std::uint32_t> ownSlot_;  // per gathered sample, the star face that holds it (its place in faces(v))
 };
 
 // Candidates: the star's usual points, and points toward the star's farthest samples.
