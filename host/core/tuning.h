@@ -180,6 +180,13 @@ inline constexpr double kCoverageSamplesPerFace = 4.0;
 inline constexpr double kCoverageReachShare = 0.007;
 /// Share of the diagonal beyond which a face standing off the target counts too.
 inline constexpr double kCoverageFaceReachShare = 0.002;
+/// Share of the diagonal beyond which a face point counts as far, whatever the size of its face:
+/// the coverage distance, at which the max distance of a fit starts to matter.
+inline constexpr double kCoverageFarReachShare = 0.01;
+/// Mean template faces' areas (count) that a far face point weighs at least in the coverage
+/// repair: the max distance is one point's, most often on a sliver across a gap of the target,
+/// which its own area would hardly weigh.
+inline constexpr double kCoverageFarPointFaceAreas = 8.0;
 /// Share of the diagonal up to which the coverage repair counts a distance (a face farther off is
 /// as bad as one this far: the search stays local).
 inline constexpr double kCoverageDistanceCapShare = 0.05;

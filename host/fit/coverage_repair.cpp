@@ -124,10 +124,19 @@ float distanceToLikelyFaces(const glm::vec3& p, const LiftedFace& face, std::uin
   return target.distanceToFaces(p, std::span<const std::uint32_t>(likely, count));
 }
 
-// A face's area times how far its points stay off the target beyond `reach` (at most `cap`).
+// A face's area times how far its points stay off the target beyond `reach` (at most `cap`), plus
+// the far points' excess beyond `far.reach`.
 // The corners lie on the target (they are lifted), so a point is no farther from it than from the
 // target faces under its corners: those are tried first, and bound the search ball.
-double faceExcess(const LiftedFace& face, const TargetSurface& target, double reach, double cap) {
+// Far points: beyond `reach`, a face point weighs at least `share` of area, whatever its face's
+// size. The max distance of a fit is one point's, most often on a sliver that spans a gap of the
+// target: weighed by its own small area, such a face would hardly count.
+struct FarPoints {
+  double reach = std::numeric_limits<double>::infinity();
+  double share = 0.0;
+};
+
+double faceExcess(const LiftedFace& face, const TargetSurface& target, double reach, double cap, const FarPoints& far = {}) {
   const glm::vec3 &a = face.corner[0], &b = face.corner[1], &c = face.corner[2];
   const double share = 0.5 * double(glm::length(glm::cross(b - a, c - a))) / kFacePoints;
   double sum = 0.0;
@@ -147,6 +156,7 @@ double faceExcess(const LiftedFace& face, const TargetSurface& target, double re
     if (hit.valid) lastNearest.store(hit.face, std::memory_order_relaxed);
     const float d = hit.distance;
     if (d > float(reach)) sum += share * (std::min(double(d), cap) - reach);
+    if (d > float(far.reach)) sum += far.share * (std::min(double(d), cap) - far.reach);
   }
   return sum;
 }
@@ -159,10 +169,11 @@ class StarCoverage {
  public:
   StarCoverage(const SampleAssignment& samples, const TargetSurface& target, const MeshTopology& topology,
                std::span<const glm::uvec3> triangles, const LiftedMesh& mesh, double reach, double faceReach,
-               std::span<std::uint32_t> lastNearest)
+               const FarPoints& far, std::span<std::uint32_t> lastNearest)
       : samples_(samples), target_(target), topology_(topology), triangles_(triangles), mesh_(mesh), lastNearest_(lastNearest), reach_(reach),
         faceReach_(faceReach), cap_(tuning::kCoverageDistanceCapShare * target.diagonal()),
-        sampleArea_(double(target.area()) / double(std::max<std::size_t>(samples.points().size(), 1))) {}
+        sampleArea_(double(target.area()) / double(std::max<std::size_t>(samples.points().size(), 1))),
+        far_(far) {}
 
   /// Gathers v's samples.
   void gather(std::uint32_t v) {
@@ -191,7 +202,7 @@ class StarCoverage {
         face.corner[k] = corner(u, moved);
         face.targetFace[k] = u == v_ ? movedOn : mesh_.at[u].face;
       }
-      if ((sum += faceExcess(face, target_, faceReach_, cap_)) >= bound) return sum;
+      if ((sum += faceExcess(face, target_, faceReach_, cap_, far_)) >= bound) return sum;
     }
     const float reach2 = float(reach_ * reach_);
     const auto squaredTo = [](const glm::vec3& p, const LiftedFace& face) {
@@ -227,6 +238,7 @@ class StarCoverage {
   const LiftedMesh& mesh_;
   std::span<std::uint32_t> lastNearest_;  // LiftedFace::lastNearest of every face
   double reach_, faceReach_, cap_, sampleArea_;
+  FarPoints far_;
   std::uint32_t v_ = 0;
   std::vector<std::uint32_t> star_;
   std::vector<std::uint32_t> ownSlot_;  // per gathered sample, the star face that holds it (its place in faces(v))
@@ -321,7 +333,13 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
         std::plus<>());
   };
   // Which template faces lie off the target themselves, or stand for samples beyond the reach of
-  // the whole fit; `faces` are the ones to look at again.
+  // the whole fit (in a far-point pass: which have a point beyond the far reach); `faces` are the
+  // ones to look at again.
+  const FarPoints farPoints = options.farPoints ? FarPoints{options.farReachFraction * target.diagonal(),
+                                                            options.farPointFaceAreas * double(target.area()) /
+                                                                double(std::max<std::size_t>(triangles.size(), 1)) / kFacePoints}
+                                                : FarPoints{};
+  const double offTargetReach = options.farPoints ? farPoints.reach : faceReach;
   std::vector<std::uint8_t> far(triangles.size(), 0);
   std::vector<std::uint32_t> lastNearest(kFacePoints * triangles.size(), kNoFace);
   auto markOffTarget = [&](std::span<const std::uint32_t> faces) {
@@ -330,9 +348,10 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
       const LiftedFace face{{positions[t.x], positions[t.y], positions[t.z]},
                             {mesh.at[t.x].face, mesh.at[t.y].face, mesh.at[t.z].face},
                             &lastNearest[kFacePoints * std::size_t(faces[i])]};
-      far[faces[i]] = faceExcess(face, target, faceReach, tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
+      far[faces[i]] = faceExcess(face, target, offTargetReach, tuning::kCoverageDistanceCapShare * target.diagonal()) > 0.0;
     });
   };
+  auto countFar = [&] { return std::size_t(std::count(far.begin(), far.end(), std::uint8_t(1))); };
   // Faces whose corners are all fixed cannot change: not looked at.
   std::vector<std::uint32_t> movable;
   for (std::uint32_t f = 0; f < triangles.size(); ++f) {
@@ -340,21 +359,23 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     if (fixed.empty() || !fixed[t.x] || !fixed[t.y] || !fixed[t.z]) movable.push_back(f);
   }
   markOffTarget(movable);
-  result.uncoveredBefore = countUncovered(points);
+  result.uncoveredBefore = result.uncoveredAfter = countUncovered(points);
+  if (options.farPoints) result.farFacesBefore = result.farFacesAfter = countFar();
   // Nothing to repair: the samples need no place on the sphere (most of this stage's cost).
-  if (result.uncoveredBefore == 0 && std::find(far.begin(), far.end(), std::uint8_t(1)) == far.end()) {
+  if ((options.farPoints || result.uncoveredBefore == 0) && countFar() == 0) {
     result.seconds = secondsSince(started);
     return result;
   }
   SampleAssignment samples(atlas, target, triangles, mesh, std::move(points));
   auto markUncoveredSamples = [&](std::span<const std::uint32_t> faces) {
     tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
+      if (options.farPoints) return;
       for (std::uint32_t s : samples.samplesOf(faces[i])) far[faces[i]] = far[faces[i]] || uncovered(samples.point(s));
     });
   };
   markUncoveredSamples(movable);
   StarMover mover(atlas, topology, triangles, target, mesh);
-  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach, lastNearest);
+  StarCoverage coverage(samples, target, topology, triangles, mesh, reach, faceReach, farPoints, lastNearest);
   // A vertex that found no better place is tried again only once a neighbour has moved (its
   // star's cost depends on nothing else).
   std::vector<std::uint8_t> unsettled(mesh.sphere.size(), 1);
@@ -389,7 +410,13 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     markOffTarget(touched);
     markUncoveredSamples(touched);
   }
-  result.uncoveredAfter = result.moves > 0 ? countUncovered(samples.points()) : result.uncoveredBefore;
+  if (result.moves > 0) {
+    result.uncoveredAfter = countUncovered(samples.points());
+    if (options.farPoints) {
+      markOffTarget(movable);
+      result.farFacesAfter = countFar();
+    }
+  }
   if (options.progress && result.rounds > 0) options.progress->done("coverage repair");
   result.seconds = secondsSince(started);
   return result;

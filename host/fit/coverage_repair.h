@@ -23,6 +23,12 @@ struct CoverageRepairOptions {
   double samplesPerFace = tuning::kCoverageSamplesPerFace;
   double reachFraction = tuning::kCoverageReachShare;          // samples farther than this are uncovered
   double faceReachFraction = tuning::kCoverageFaceReachShare;  // faces farther than this from the target count too
+  // A far-point pass: only faces with a point farther than farReachFraction from the target are
+  // looked at, and such points weigh at least farPointFaceAreas mean template faces' areas (the
+  // max distance is one point's, most often on a sliver across a gap of the target).
+  bool farPoints = false;
+  double farReachFraction = tuning::kCoverageFarReachShare;
+  double farPointFaceAreas = tuning::kCoverageFarPointFaceAreas;
   std::uint64_t seed = 1;
   ProgressSink* progress = nullptr;  // hears of each pass (and may stop the fit there by throwing)
 };
@@ -30,6 +36,7 @@ struct CoverageRepairOptions {
 struct CoverageRepairResult {
   std::size_t samples = 0;
   std::size_t uncoveredBefore = 0, uncoveredAfter = 0;  // samples farther than the reach
+  std::size_t farFacesBefore = 0, farFacesAfter = 0;    // far-point pass: faces with a point beyond the far reach
   std::size_t moves = 0;
   int rounds = 0;
   double seconds = 0.0;

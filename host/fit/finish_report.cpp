@@ -38,6 +38,10 @@ nlohmann::json FinishReport::toJson() const {
     j["coverage_repair"] = {{"samples", r.coverage->samples},   {"uncovered_before", r.coverage->uncoveredBefore},
                             {"uncovered_after", r.coverage->uncoveredAfter}, {"moves", r.coverage->moves},
                             {"rounds", r.coverage->rounds},     {"seconds", r.coverage->seconds}};
+  if (r.farPoints)
+    j["far_point_repair"] = {{"far_faces_before", r.farPoints->farFacesBefore}, {"far_faces_after", r.farPoints->farFacesAfter},
+                             {"moves", r.farPoints->moves},                     {"rounds", r.farPoints->rounds},
+                             {"seconds", r.farPoints->seconds}};
   // Its seconds include the flip repairs it runs (also summed in flip_repair.seconds).
   if (r.refinement) j["refinement"] = {{"passes", r.refinement->passes}, {"kept", r.refinement->kept}, {"seconds", r.refinement->seconds}};
   if (r.surface)

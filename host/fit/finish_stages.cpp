@@ -186,13 +186,16 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
     addFlipPass(out.flips, repairFlips(problem.atlas, problem.topology, problem.triangles, problem.target, pinned, mesh,
                                        options.flipRepairRounds, moves, &progress));
   };
-  auto repairCoverageOnce = [&](std::span<const std::uint8_t> held) {
+  auto coveragePass = [&](std::span<const std::uint8_t> held, bool farPoints) {
     CoverageRepairOptions coverageOptions;
     coverageOptions.rounds = options.coverageRepairRounds;
     coverageOptions.seed = options.seed;
     coverageOptions.progress = &progress;
-    const CoverageRepairResult pass =
-        repairCoverage(problem.atlas, problem.topology, problem.triangles, problem.target, held, mesh, coverageOptions);
+    coverageOptions.farPoints = farPoints;
+    return repairCoverage(problem.atlas, problem.topology, problem.triangles, problem.target, held, mesh, coverageOptions);
+  };
+  auto repairCoverageOnce = [&](std::span<const std::uint8_t> held) {
+    const CoverageRepairResult pass = coveragePass(held, false);
     addCoveragePass(out.coverage, pass);
     return pass.moves;
   };
@@ -240,6 +243,14 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
     std::vector<std::uint8_t> held(n);
     for (std::size_t v = 0; v < n; ++v) held[v] = !refined[v] || pinned[v];
     if (repairCoverageOnce(held) > 0) repairFlipsOnce();
+  }
+  // Faces with points beyond the coverage distance, most often slivers across a gap of the target
+  // (they set the fit's max distance, and their own small area hardly weighs them above): their
+  // vertices move as in the coverage repair, such points weighing as much as large faces. The
+  // moves add no bad face; the flip repair counts again since they may mend some.
+  if (coverageOn) {
+    out.farPoints = coveragePass(pinned, true);
+    if (out.farPoints->moves > 0) repairFlipsOnce();
   }
   // Last, faces the sphere's moves could not mend (a long face across a sharp rim, a sliver along
   // a thin sheet): their vertices may move anywhere on the target near their ring.

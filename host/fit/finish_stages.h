@@ -95,8 +95,8 @@ FeatureStage placeFeatures(const FinishProblem& problem, const Correspondences& 
 /// Repairs on the lifted fit, every move within the vertex's star: faces flipped or crossing
 /// (flip_repair.h), parts of the target no face comes near (coverage_repair.h), smaller faces
 /// around what is still bad (local_refinement.h, a pass kept only when it leaves fewer bad
-/// faces), and last, moves anywhere on the target near the ring for faces the sphere could not
-/// mend.
+/// faces), faces with points far off the target (the coverage repair's far-point pass), and last,
+/// moves anywhere on the target near the ring for faces the sphere could not mend.
 struct RefinementStage {
   int passes = 0, kept = 0;
   double seconds = 0.0;  // including the flip repairs it runs
@@ -108,6 +108,7 @@ struct SurfaceRepairStage {
 struct RepairStage {
   std::optional<FlipRepairResult> flips;         // every flip-repair pass summed; none when off
   std::optional<CoverageRepairResult> coverage;  // every coverage pass summed; none when off
+  std::optional<CoverageRepairResult> farPoints; // the far-point pass; none with the coverage repair off
   std::optional<RefinementStage> refinement;     // with the flip repair on
   std::optional<SurfaceRepairStage> surface;     // when faces were left for it
   /// Faces flipped, degenerate or crossing as the flip repair last counted them (0 when off).

@@ -37,5 +37,25 @@ TEST_CASE("the finish report writes each stage's figures under its key, and only
   CHECK_FALSE(j.contains("coverage_repair"));
   CHECK_FALSE(j.contains("refinement"));
   CHECK_FALSE(j.contains("surface_repair"));
+  CHECK_FALSE(j.contains("far_point_repair"));
   CHECK_FALSE(j.contains("reference_area_range"));
+}
+
+TEST_CASE("the finish report writes the far-point pass apart from the coverage passes", "[fit][report]") {
+  FinishReport report;
+  CoverageRepairResult coverage;
+  coverage.samples = 900, coverage.uncoveredBefore = 120, coverage.uncoveredAfter = 9, coverage.moves = 40;
+  report.chosen.repairs.coverage = coverage;
+  CoverageRepairResult far;
+  far.farFacesBefore = 30, far.farFacesAfter = 14, far.moves = 132, far.rounds = 8;
+  report.chosen.repairs.farPoints = far;
+
+  const nlohmann::json j = report.toJson();
+  CHECK(j["coverage_repair"]["uncovered_before"] == 120);
+  CHECK(j["coverage_repair"]["moves"] == 40);
+  CHECK_FALSE(j["coverage_repair"].contains("far_faces_before"));
+  CHECK(j["far_point_repair"]["far_faces_before"] == 30);
+  CHECK(j["far_point_repair"]["far_faces_after"] == 14);
+  CHECK(j["far_point_repair"]["moves"] == 132);
+  CHECK(j["far_point_repair"]["rounds"] == 8);
 }

@@ -3,10 +3,18 @@
 // onto a target through its spherical atlas, with no relaxation in between.
 #include <glm/geometric.hpp>
 
+#include <string>
 #include <vector>
 
+#include "core/progress.h"
+#include "fit/sphere_maps.h"
+#include "geometry/mesh_topology.h"
+#include "io/mesh_io.h"
 #include "param/lifted_relaxation.h"
 #include "param/spherical_atlas.h"
+#include "primitives/primitives.h"
+#include "support/test_support.h"
+#include "surface/target_surface.h"
 
 namespace sdm::test {
 
@@ -28,5 +36,29 @@ inline LiftedMesh liftedOnto(const SphericalAtlas& atlas, std::vector<glm::dvec3
   liftAll(atlas, mesh);
   return mesh;
 }
+
+/// A level-3 icosphere lifted onto a mesh of CGAL's data set through that mesh's sphere map, with
+/// no relaxation: far too coarse for thin parts, so its faces come out flipped, crossing and far
+/// off the target there.
+struct CoarseLift {
+  explicit CoarseLift(const std::string& cgalName)
+      : target([&] {
+          Mesh mesh = readMesh(cgalMesh(cgalName));
+          return TargetSurface(std::move(mesh.positions), std::move(mesh.triangles), nullptr, 0, 1);
+        }()),
+        atlas([&] {
+          SilentProgress progress;
+          return SphericalAtlas(target.positions(), target.vertexNormals(), target.triangles(), targetSphereMap(target, progress).sphere);
+        }()),
+        sphere(makePrimitive(parsePrimitiveSpec("sphere:L3"))),
+        topology(sphere.positions.size(), sphere.triangles),
+        start(liftedOnto(atlas, radialSphere(sphere.positions))) {}
+
+  TargetSurface target;
+  SphericalAtlas atlas;
+  Mesh sphere;  // the template: its triangles are the lifted mesh's
+  MeshTopology topology;
+  LiftedMesh start;
+};
 
 }  // namespace sdm::test

@@ -78,14 +78,12 @@ TEST_CASE("the flip repair passing over unchanged stars moves what trying every 
   // far too coarse for the legs and the tail, so dozens of faces come out flipped and crossing.
   // Every third vertex is held, so that some spots cannot be mended and their tries fail again
   // and again while the repair goes on elsewhere.
-  const Mesh cow = readMesh(test::cgalMesh("cow"));
-  const TargetSurface target(cow.positions, cow.triangles, nullptr, 0, 1);
-  SilentProgress progress;
-  const TargetSphereMap map = targetSphereMap(target, progress);
-  const SphericalAtlas atlas(target.positions(), target.vertexNormals(), target.triangles(), map.sphere);
-  const Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L3"));
-  const MeshTopology topology(sphere.positions.size(), sphere.triangles);
-  const LiftedMesh start = test::liftedOnto(atlas, test::radialSphere(sphere.positions));
+  const test::CoarseLift lift("cow");
+  const TargetSurface& target = lift.target;
+  const SphericalAtlas& atlas = lift.atlas;
+  const Mesh& sphere = lift.sphere;
+  const MeshTopology& topology = lift.topology;
+  const LiftedMesh& start = lift.start;
 
   std::vector<std::uint8_t> held(start.sphere.size(), 0);
   for (std::size_t v = 0; v < held.size(); v += 3) held[v] = 1;
