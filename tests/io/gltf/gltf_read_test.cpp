@@ -215,8 +215,8 @@ TEST_CASE("vertex colours: normalized unsigned bytes, RGB gets alpha 1") {
   OctahedronOptions options;
   options.colors = false;
   AssetBuilder asset = octahedronAsset(options);
-  std::vector<std::uint8_t> rgb;  // VEC3 bytes padded to 4 per element
-  for (int v = 0; v < 6; ++v) rgb.insert(rgb.end(), {std::uint8_t(v * 51), 255, 0, 0});
+  std::vector<std::uint8_t> rgb(6 * 4, 0);  // VEC3 bytes padded to 4 per element
+  for (int v = 0; v < 6; ++v) rgb[4 * v] = std::uint8_t(v * 51), rgb[4 * v + 1] = 255;
   const int view = asset.addView(rgb, 34962, 4);
   asset.json["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] =
       asset.addAccessor(view, kUnsignedByte, 6, "VEC3", true);

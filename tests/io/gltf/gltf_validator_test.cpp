@@ -95,9 +95,11 @@ TEST_CASE("everything the glTF writer produces passes the Khronos validator", "[
 
   Corpus corpus{sdm::test::scratchDir("gltf-validator"), {}};
   buildCorpus(corpus);
-  std::string command =
-      sdm::test::shellQuote(SDM_NODE_PATH) + " " + sdm::test::shellQuote((tool / "validate.mjs").string());
-  for (const auto& file : corpus.files) command += " " + sdm::test::shellQuote(file.string());
+  std::string command = sdm::test::shellQuote(SDM_NODE_PATH) + " " + sdm::test::shellQuote((tool / "validate.mjs").string());
+  for (const auto& file : corpus.files) {
+    command += ' ';
+    command += sdm::test::shellQuote(file.string());
+  }
   const auto result = sdm::test::runCommand(command);
   INFO(result.out << result.err);
   CHECK(result.out.find(" 0 errors") != std::string::npos);
