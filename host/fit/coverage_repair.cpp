@@ -114,14 +114,23 @@ struct LiftedFace {
 
 // The least distance from p to a few target faces likely near it: the one last found nearest to
 // this face point, and those under the face's corners. An upper bound of p's distance to the
-// target that needs no search.
-float distanceToLikelyFaces(const glm::vec3& p, const LiftedFace& face, std::uint32_t lastNearest, const TargetSurface& target) {
+// target that needs no search. It stops at the first face nearer than `reach`: the caller needs
+// to know no more there, and the last nearest face, tried first, most often is.
+float distanceToLikelyFaces(const glm::vec3& p, const LiftedFace& face, std::uint32_t lastNearest, const TargetSurface& target,
+                            float reach) {
   std::uint32_t likely[4];
   std::size_t count = 0;
   if (lastNearest != kNoFace) likely[count++] = lastNearest;
   for (std::uint32_t f : face.targetFace)
     if (std::find(likely, likely + count, f) == likely + count) likely[count++] = f;
-  return target.distanceToFaces(p, std::span<const std::uint32_t>(likely, count));
+  const std::span<const glm::vec3> positions = target.positions();
+  float nearest = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::uvec3 t = target.triangles()[likely[i]];
+    nearest = std::min(nearest, closestPointOnTriangle(p, positions[t.x], positions[t.y], positions[t.z]).distanceSquared);
+    if (std::sqrt(nearest) < reach) break;
+  }
+  return std::sqrt(nearest);
 }
 
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`), plus
@@ -148,7 +157,7 @@ double faceExcess(const LiftedFace& face, const TargetSurface& target, double re
     // Candidates of one star are measured side by side: the memo is read and written relaxed (any
     // entry is only a hint, and the result does not depend on it).
     std::atomic_ref<std::uint32_t> lastNearest(face.lastNearest[k]);
-    const float likely = distanceToLikelyFaces(p, face, lastNearest.load(std::memory_order_relaxed), target);
+    const float likely = distanceToLikelyFaces(p, face, lastNearest.load(std::memory_order_relaxed), target, float(reach));
     if (likely < float(reach)) continue;
     // A miss (rounding) falls back to the cap.
     SurfaceHit hit = target.scene().closestUnlessCloserThan(p, float(reach), std::min(float(cap), TriangleScene::radiusReaching(likely)));
