@@ -123,14 +123,7 @@ float distanceToLikelyFaces(const glm::vec3& p, const LiftedFace& face, std::uin
   if (lastNearest != kNoFace) likely[count++] = lastNearest;
   for (std::uint32_t f : face.targetFace)
     if (std::find(likely, likely + count, f) == likely + count) likely[count++] = f;
-  const std::span<const glm::vec3> positions = target.positions();
-  float nearest = std::numeric_limits<float>::infinity();
-  for (std::size_t i = 0; i < count; ++i) {
-    const glm::uvec3 t = target.triangles()[likely[i]];
-    nearest = std::min(nearest, closestPointOnTriangle(p, positions[t.x], positions[t.y], positions[t.z]).distanceSquared);
-    if (std::sqrt(nearest) < reach) break;
-  }
-  return std::sqrt(nearest);
+  return target.distanceToFaces(p, std::span<const std::uint32_t>(likely, count), reach);
 }
 
 // A face's area times how far its points stay off the target beyond `reach` (at most `cap`), plus
@@ -368,17 +361,20 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     if (fixed.empty() || !fixed[t.x] || !fixed[t.y] || !fixed[t.z]) movable.push_back(f);
   }
   markOffTarget(movable);
-  result.uncoveredBefore = result.uncoveredAfter = countUncovered(points);
-  if (options.farPoints) result.farFacesBefore = result.farFacesAfter = countFar();
+  // A far-point pass counts its far faces; a coverage pass, its samples beyond the reach.
+  if (options.farPoints)
+    result.farFacesBefore = result.farFacesAfter = countFar();
+  else
+    result.uncoveredBefore = result.uncoveredAfter = countUncovered(points);
   // Nothing to repair: the samples need no place on the sphere (most of this stage's cost).
-  if ((options.farPoints || result.uncoveredBefore == 0) && countFar() == 0) {
+  if (result.uncoveredBefore == 0 && countFar() == 0) {
     result.seconds = secondsSince(started);
     return result;
   }
   SampleAssignment samples(atlas, target, triangles, mesh, std::move(points));
   auto markUncoveredSamples = [&](std::span<const std::uint32_t> faces) {
+    if (options.farPoints) return;
     tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
-      if (options.farPoints) return;
       for (std::uint32_t s : samples.samplesOf(faces[i])) far[faces[i]] = far[faces[i]] || uncovered(samples.point(s));
     });
   };
@@ -419,12 +415,11 @@ CoverageRepairResult repairCoverage(const SphericalAtlas& atlas, const MeshTopol
     markOffTarget(touched);
     markUncoveredSamples(touched);
   }
-  if (result.moves > 0) {
+  if (result.moves > 0 && options.farPoints) {
+    markOffTarget(movable);
+    result.farFacesAfter = countFar();
+  } else if (result.moves > 0) {
     result.uncoveredAfter = countUncovered(samples.points());
-    if (options.farPoints) {
-      markOffTarget(movable);
-      result.farFacesAfter = countFar();
-    }
   }
   if (options.progress && result.rounds > 0) options.progress->done("coverage repair");
   result.seconds = secondsSince(started);

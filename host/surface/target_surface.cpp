@@ -192,11 +192,12 @@ TargetPoint TargetSurface::closest(const glm::vec3& query) const {
   return fromHit(query, hit.face, hit.bary, hit.point);
 }
 
-float TargetSurface::distanceToFaces(const glm::vec3& query, std::span<const std::uint32_t> faces) const {
+float TargetSurface::distanceToFaces(const glm::vec3& query, std::span<const std::uint32_t> faces, float enough) const {
   float nearest = std::numeric_limits<float>::infinity();
   for (std::uint32_t f : faces) {
     const glm::uvec3 t = triangles_[f];
     nearest = std::min(nearest, closestPointOnTriangle(query, positions_[t.x], positions_[t.y], positions_[t.z]).distanceSquared);
+    if (std::sqrt(nearest) < enough) break;
   }
   return std::sqrt(nearest);
 }

@@ -59,8 +59,9 @@ class TargetSurface {
   /// Closest surface point to `query`, searching the whole target.
   TargetPoint closest(const glm::vec3& query) const;
   /// The least distance from query to the given faces (infinite for none): an upper bound of its
-  /// distance to the target that needs no search.
-  float distanceToFaces(const glm::vec3& query, std::span<const std::uint32_t> faces) const;
+  /// distance to the target that needs no search. With `enough` > 0 it stops at the first face
+  /// nearer than that (for a caller that only asks whether one is).
+  float distanceToFaces(const glm::vec3& query, std::span<const std::uint32_t> faces, float enough = 0.0f) const;
   /// closest(query), the search bounded by the distance to `nearFaces` (faces the query is known
   /// to lie near): the same point, found with fewer visits.
   TargetPoint closestNear(const glm::vec3& query, std::span<const std::uint32_t> nearFaces) const;
