@@ -4,6 +4,7 @@
 // coplanar pairs are decided by a 2D test in their common plane instead of falling through the
 // 3D one. Float input converted to double makes the determinants accurate far below float
 // resolution, though not exact in every case.
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace sdm {
@@ -15,6 +16,10 @@ bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
 
 /// Sign of the volume of tetrahedron abcd: > 0 when d lies on the side of plane abc that
 /// (b - a) x (c - a) points to.
-double orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+/// Inline: the intersection test evaluates it up to 15 times per pair, and the flip repair tests
+/// pairs by the million.
+inline double orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  return glm::dot(glm::cross(b - a, c - a), d - a);
+}
 
 }  // namespace sdm
