@@ -22,11 +22,21 @@ using glm::dvec3;
 // against the badness now (below it, the measure is exact), and then compared in their order.
 // `read`: the box of every place the try looked at (v, its ring, the candidates, and where v
 // went): a move outside it cannot change the try's outcome.
+// v's badness where it is, its crossings looked for among the faces gathered around its star
+// once (one grid query instead of one per face; the same faces are found).
+double badnessWhereItIs(const StarMover& mover, const LiftedMesh& mesh, std::uint32_t v,
+                        StarMover::Defects* defects = nullptr) {
+  const glm::vec3 here(mesh.surface[v]);
+  thread_local StarMover::Neighbourhood near;
+  mover.gatherAround(v, std::span(&here, 1), near);
+  return mover.badnessAround(v, here, mesh.at[v].face, std::numeric_limits<double>::infinity(), defects, &near);
+}
+
 bool improve(StarMover& mover, const LiftedMesh& mesh, const MeshTopology& topology, std::uint32_t v, OutwardBox& read) {
   read = OutwardBox{};
   read.add(mesh.surface[v]);
   for (std::uint32_t u : topology.ring(v)) read.add(mesh.surface[u]);
-  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face);
+  const double current = badnessWhereItIs(mover, mesh, v);
   if (current <= 0.0) return false;
   const std::vector<dvec3> candidates = mover.starCandidates(v);
   std::vector<std::uint8_t> positive(candidates.size(), 0);
@@ -65,7 +75,7 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, const MeshTopolo
   read.add(mesh.surface[v]);
   for (std::uint32_t u : topology.ring(v)) read.add(mesh.surface[u]);
   StarMover::Defects now;
-  const double current = mover.badnessAround(v, glm::vec3(mesh.surface[v]), mesh.at[v].face, 0.0, &now);
+  const double current = badnessWhereItIs(mover, mesh, v, &now);
   if (current <= 0.0) return false;
   double best = current;
   AtlasPoint bestAt = mesh.at[v];

@@ -78,6 +78,7 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::ui
   double sum = 0.0;
   const auto faces = topology_.faces(v);
   for (std::uint32_t f : faces) {
+    if (sum >= bound) return sum;
     const glm::uvec3 t = triangles_[f];
     bool counted = false;
     std::uint32_t cornerFaces[3];
