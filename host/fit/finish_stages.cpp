@@ -182,9 +182,10 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
   const FinishOptions& options = problem.options;
   const std::size_t n = problem.rest.size();
   RepairStage out;
+  FlipRepairMemo flipMemo;  // what the last flip repair left, so the next measures only what moved
   auto repairFlipsOnce = [&](RepairMoves moves = RepairMoves::onSphere) {
     addFlipPass(out.flips, repairFlips(problem.atlas, problem.topology, problem.triangles, problem.target, pinned, mesh,
-                                       options.flipRepairRounds, moves, &progress));
+                                       options.flipRepairRounds, moves, &progress, RetriedStars::skipUnchanged, &flipMemo));
   };
   auto coveragePass = [&](std::span<const std::uint8_t> held, bool farPoints) {
     CoverageRepairOptions coverageOptions;

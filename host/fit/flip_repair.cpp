@@ -103,7 +103,7 @@ bool improveOnSurface(StarMover& mover, const LiftedMesh& mesh, const MeshTopolo
 
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
                              const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
-                             RepairMoves moves, ProgressSink* progress, RetriedStars skip) {
+                             RepairMoves moves, ProgressSink* progress, RetriedStars skip, FlipRepairMemo* memo) {
   const auto started = std::chrono::steady_clock::now();
   FlipRepairResult result;
   StarMover mover(atlas, topology, triangles, target, mesh);
@@ -113,8 +113,44 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
     return std::span<const glm::vec3>(positions);
   };
   TriangleScene scene(current(), triangles);
-  std::vector<std::uint32_t> flipped = flippedOrDegenerateFaces(triangles, mesh, target);
-  std::vector<FacePair> crossing = findSelfIntersections(scene);
+  std::vector<std::uint32_t> flipped;
+  std::vector<FacePair> crossing;
+  // Only faces in `changed` (ascending) can differ from the lists: they are measured again, the
+  // rest kept.
+  auto remeasure = [&](std::span<const std::uint32_t> changed) {
+    std::vector<std::uint8_t> moved(triangles.size(), 0);
+    for (std::uint32_t f : changed) moved[f] = 1;
+    std::vector<std::uint32_t> stillFlipped;
+    for (std::uint32_t f : flipped)
+      if (!moved[f]) stillFlipped.push_back(f);
+    for (std::uint32_t f : changed) {
+      const glm::uvec3 t = triangles[f];
+      const std::uint32_t cornerFaces[3] = {mesh.at[t.x].face, mesh.at[t.y].face, mesh.at[t.z].face};
+      if (isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target, cornerFaces)) stillFlipped.push_back(f);
+    }
+    std::sort(stillFlipped.begin(), stillFlipped.end());
+    flipped = std::move(stillFlipped);
+    std::vector<FacePair> stillCrossing;
+    for (const FacePair& pair : crossing)
+      if (!moved[pair.first] && !moved[pair.second]) stillCrossing.push_back(pair);
+    for (const FacePair& pair : findSelfIntersections(scene, changed)) stillCrossing.push_back(pair);
+    std::sort(stillCrossing.begin(), stillCrossing.end());
+    crossing = std::move(stillCrossing);
+  };
+  if (memo && memo->positions.size() == positions.size()) {
+    flipped = std::move(memo->flipped);
+    crossing = std::move(memo->crossing);
+    std::vector<std::uint8_t> differs(positions.size(), 0);
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      differs[v] = positions[v] != memo->positions[v] || mesh.at[v].face != memo->cornerFaces[v];
+    std::vector<std::uint32_t> changed;
+    for (std::uint32_t f = 0; f < triangles.size(); ++f)
+      if (differs[triangles[f].x] || differs[triangles[f].y] || differs[triangles[f].z]) changed.push_back(f);
+    remeasure(changed);
+  } else {
+    flipped = flippedOrDegenerateFaces(triangles, mesh, target);
+    crossing = findSelfIntersections(scene);
+  }
   result.flippedBefore = flipped.size();
   result.intersectingBefore = crossing.size();
   mover.countCrossings(true);
@@ -154,27 +190,17 @@ FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& to
     }
     if (touched.empty()) break;
     scene.updatePositions(current());
-    // Only faces that moved can have changed: they are measured again, the rest kept.
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    std::vector<std::uint8_t> moved(triangles.size(), 0);
-    for (std::uint32_t f : touched) moved[f] = 1;
-    std::vector<std::uint32_t> stillFlipped;
-    for (std::uint32_t f : flipped)
-      if (!moved[f]) stillFlipped.push_back(f);
-    for (std::uint32_t f : touched) {
-      const glm::uvec3 t = triangles[f];
-      const std::uint32_t cornerFaces[3] = {mesh.at[t.x].face, mesh.at[t.y].face, mesh.at[t.z].face};
-      if (isFlippedOrDegenerate(positions[t.x], positions[t.y], positions[t.z], target, cornerFaces)) stillFlipped.push_back(f);
-    }
-    std::sort(stillFlipped.begin(), stillFlipped.end());
-    flipped = std::move(stillFlipped);
-    std::vector<FacePair> stillCrossing;
-    for (const FacePair& pair : crossing)
-      if (!moved[pair.first] && !moved[pair.second]) stillCrossing.push_back(pair);
-    for (const FacePair& pair : findSelfIntersections(scene, touched)) stillCrossing.push_back(pair);
-    std::sort(stillCrossing.begin(), stillCrossing.end());
-    crossing = std::move(stillCrossing);
+    remeasure(touched);
+  }
+  if (memo) {
+    const std::span<const glm::vec3> now = current();
+    memo->positions.assign(now.begin(), now.end());
+    memo->cornerFaces.resize(positions.size());
+    for (std::size_t v = 0; v < positions.size(); ++v) memo->cornerFaces[v] = mesh.at[v].face;
+    memo->flipped = flipped;
+    memo->crossing = crossing;
   }
   result.flippedAfter = flipped.size();
   result.intersectingAfter = crossing.size();

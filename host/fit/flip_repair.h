@@ -40,11 +40,24 @@ enum class RepairMoves { onSphere, onSurface };
 /// trying every vertex is for checking that passing over changes nothing.
 enum class RetriedStars { skipUnchanged, tryAll };
 
+/// What a flip repair left: its flipped (or degenerate) faces and crossing pairs, ascending, and
+/// the corners' positions and target faces they were measured at. Handed to the next repair of
+/// the same mesh, it lets that one measure again only the faces with a corner that differs (the
+/// lists come out the same as measuring every face; the whole-mesh crossing search is most of a
+/// repair's start on a large mesh).
+struct FlipRepairMemo {
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> cornerFaces;
+  std::vector<std::uint32_t> flipped;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> crossing;
+};
+
 /// Up to `rounds` passes over the vertices of flipped and intersecting faces (vertices with `fixed`
 /// set stay). `progress`, when given, hears of each pass (and may stop the fit there by throwing).
+/// `memo`, when given, is read (if it is for this mesh) and then holds what this repair left.
 FlipRepairResult repairFlips(const SphericalAtlas& atlas, const MeshTopology& topology, std::span<const glm::uvec3> triangles,
                              const TargetSurface& target, std::span<const std::uint8_t> fixed, LiftedMesh& mesh, int rounds,
                              RepairMoves moves = RepairMoves::onSphere, ProgressSink* progress = nullptr,
-                             RetriedStars skip = RetriedStars::skipUnchanged);
+                             RetriedStars skip = RetriedStars::skipUnchanged, FlipRepairMemo* memo = nullptr);
 
 }  // namespace sdm

@@ -225,3 +225,42 @@ TEST_CASE("crossing counts taken from several threads at once are those taken on
   CHECK(crossings > 100);
   CHECK(different == 0);
 }
+
+TEST_CASE("a flip repair handed what the last one left measures the same faces as one that measures all", "[fit][repair]") {
+  test::CoarseLift c("cow");
+  const auto& triangles = c.sphere.triangles;
+  auto repair = [&](LiftedMesh& mesh, FlipRepairMemo* memo, int rounds) {
+    return repairFlips(c.atlas, c.topology, triangles, c.target, {}, mesh, rounds, RepairMoves::onSphere, nullptr,
+                       RetriedStars::skipUnchanged, memo);
+  };
+  FlipRepairMemo memo;
+  LiftedMesh mesh = c.start;
+  const FlipRepairResult first = repair(mesh, &memo, 1);
+  REQUIRE(first.flippedAfter + first.intersectingAfter > 0);
+  // The memo holds what the mesh has now.
+  std::vector<glm::vec3> positions;
+  for (const glm::dvec3& z : mesh.surface) positions.emplace_back(z);
+  CHECK(memo.positions == positions);
+  CHECK(memo.flipped == flippedOrDegenerateFaces(triangles, mesh, c.target));
+  CHECK(memo.crossing == findSelfIntersections(TriangleScene(positions, triangles)));
+
+  // Moves the memo has not seen: every seventh vertex back to where the lift put it.
+  std::size_t movedBack = 0;
+  for (std::size_t v = 0; v < mesh.sphere.size(); v += 7)
+    if (mesh.sphere[v] != c.start.sphere[v]) {
+      mesh.sphere[v] = c.start.sphere[v], mesh.at[v] = c.start.at[v], mesh.surface[v] = c.start.surface[v];
+      mesh.normal[v] = c.start.normal[v];
+      ++movedBack;
+    }
+  REQUIRE(movedBack > 0);
+  LiftedMesh fresh = mesh;
+  const FlipRepairResult withMemo = repair(mesh, &memo, tuning::kFlipRepairRounds);
+  const FlipRepairResult measuringAll = repair(fresh, nullptr, tuning::kFlipRepairRounds);
+  INFO("flipped " << measuringAll.flippedBefore << " -> " << measuringAll.flippedAfter << ", crossing "
+                  << measuringAll.intersectingBefore << " -> " << measuringAll.intersectingAfter);
+  CHECK(withMemo.flippedBefore == measuringAll.flippedBefore);
+  CHECK(withMemo.intersectingBefore == measuringAll.intersectingBefore);
+  CHECK(withMemo.remaining == measuringAll.remaining);
+  CHECK(withMemo.moves == measuringAll.moves);
+  CHECK(mesh.surface == fresh.surface);
+}
