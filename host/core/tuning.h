@@ -193,10 +193,9 @@ inline constexpr double kCoverageDistanceCapShare = 0.05;
 /// Local refinements (count) tried around faces the flip repair leaves bad. Each pass tries
 /// another region, shrink and sweep count (below), since which of them mends a spot depends on
 /// how far its bad faces reach and how crowded it is; twelve passes try every combination once.
+/// Passes that help nothing do not end the search, since the long sweeps of passes 6-11 mend
+/// spots that the short ones of passes 0-5 leave.
 inline constexpr int kRefinePasses = 12;
-/// Refinements in a row (count) that leave no fewer bad faces after which no more are tried:
-/// half the combinations, so that a spot no region size mends ends the search.
-inline constexpr int kRefineStalePasses = 6;
 /// Rings (count) of the first refinement region; passes cycle through it and the extra rings
 /// below, since which size mends a spot depends on how far its bad faces reach.
 inline constexpr int kRefineRings = 3;

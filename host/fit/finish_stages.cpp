@@ -216,8 +216,7 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
   RefinementStage& refinement = out.refinement.emplace();
   std::vector<std::uint8_t> refined(n, 0);  // vertices that kept passes moved
   const auto refineStarted = Clock::now();
-  for (int pass = 0, stale = 0;
-       pass < options.refinePasses && !out.flips->remaining.empty() && stale < tuning::kRefineStalePasses; ++pass) {
+  for (int pass = 0; pass < options.refinePasses && !out.flips->remaining.empty(); ++pass) {
     const LocalRefinement local = refinementForPass(pass);
     if (local.sweeps > tuning::kRefineSweeps && out.badFaces() > tuning::kRefineLongPassMaxBadFaces) break;
     const LiftedMesh before = mesh;
@@ -228,13 +227,12 @@ RepairStage repairLifted(const FinishProblem& problem, std::span<const std::uint
     repairFlipsOnce();
     ++refinement.passes;
     if (out.badFaces() < kept.flippedAfter + kept.intersectingAfter) {
-      ++refinement.kept, stale = 0;
+      ++refinement.kept;
       for (std::size_t v = 0; v < n; ++v) refined[v] |= region[v];
     } else {
       mesh = before;
       out.flips->flippedAfter = kept.flippedAfter, out.flips->intersectingAfter = kept.intersectingAfter;
       out.flips->remaining = kept.remaining;
-      ++stale;
     }
   }
   refinement.seconds = secondsSince(refineStarted);
