@@ -26,11 +26,12 @@ namespace {
 
 // A target that passes through itself (a sphere whose north cap is pushed down through its south
 // side): a fit that follows it crosses itself there, on every attempt and every seed.
-std::string piercedSphere() {
+// `capAbove`: the height above which the cap is pushed down by `push` (a higher one pierces less).
+std::string piercedSphere(float capAbove = 0.6f, float push = 1.9f) {
   Mesh pierced = makePrimitive(parsePrimitiveSpec("sphere:L2"));
   for (glm::vec3& p : pierced.positions)
-    if (p.z > 0.6f) p.z -= 1.9f;
-  const auto path = test::scratchDir("repair-pierced") / "pierced.off";
+    if (p.z > capAbove) p.z -= push;
+  const auto path = test::scratchDir("repair-pierced") / ("pierced-" + std::to_string(capAbove) + "-" + std::to_string(push) + ".off");
   writeMesh(pierced, path);
   return path.string();
 }
@@ -127,6 +128,25 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   REQUIRE(once.outcome.finish);
   REQUIRE(once.outcome.finish->badFacesPerAttempt.size() == 1);
   CHECK(once.outcome.finish->badFacesPerAttempt[0] == bad.front());
+}
+
+TEST_CASE("refinement passes that mend nothing do not end the refinement: every pass runs while faces are left bad", "[fit][repair]") {
+  // Onto a target that passes through itself (a wide cap pushed through, which leaves a few bad
+  // faces, fewer than the long passes allow), faces stay bad whatever a pass does, so no pass
+  // empties the list and every one of them must run, those with long sweeps included.
+  FitOptions options;
+  options.seed = 1;
+  options.finishRetries = 0;
+  const test::FitRun run = test::runFitJob("sphere:L2", piercedSphere(0.4f, 1.9f), options);
+  REQUIRE(run.outcome.finish);
+  const RepairStage& repairs = run.outcome.finish->chosen.repairs;
+  REQUIRE(repairs.refinement);
+  INFO(run.outcome.report["finish"]["refinement"].dump() << " " << run.outcome.report["finish"]["flip_repair"].dump());
+  REQUIRE(repairs.flips);
+  REQUIRE(repairs.flips->remaining.size() > 0);
+  // Few enough left that the long passes are allowed.
+  REQUIRE(repairs.flips->flippedAfter + repairs.flips->intersectingAfter <= tuning::kRefineLongPassMaxBadFaces);
+  CHECK(repairs.refinement->passes == tuning::kRefinePasses);
 }
 
 TEST_CASE("retries run side by side give the result of retries run one after the other", "[fit][repair]") {
