@@ -17,11 +17,6 @@ namespace {
 
 using glm::dvec3;
 
-// Tries the star's candidate points; keeps the first of the best that lowers the badness of v's
-// faces and keeps them positive on the sphere. The candidates are measured side by side, each
-// against the badness now (below it, the measure is exact), and then compared in their order.
-// `read`: the box of every place the try looked at (v, its ring, the candidates, and where v
-// went): a move outside it cannot change the try's outcome.
 // v's badness where it is, its crossings looked for among the faces gathered around its star
 // once (one grid query instead of one per face; the same faces are found).
 double badnessWhereItIs(const StarMover& mover, const LiftedMesh& mesh, std::uint32_t v,
@@ -32,6 +27,11 @@ double badnessWhereItIs(const StarMover& mover, const LiftedMesh& mesh, std::uin
   return mover.badnessAround(v, here, mesh.at[v].face, std::numeric_limits<double>::infinity(), defects, &near);
 }
 
+// Tries the star's candidate points; keeps the first of the best that lowers the badness of v's
+// faces and keeps them positive on the sphere. The candidates are measured side by side, each
+// against the badness now (below it, the measure is exact), and then compared in their order.
+// `read`: the box of every place the try looked at (v, its ring, the candidates, and where v
+// went): a move outside it cannot change the try's outcome.
 bool improve(StarMover& mover, const LiftedMesh& mesh, const MeshTopology& topology, std::uint32_t v, OutwardBox& read) {
   read = OutwardBox{};
   read.add(mesh.surface[v]);

@@ -16,7 +16,7 @@ bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
 
 /// Sign of the volume of tetrahedron abcd: > 0 when d lies on the side of plane abc that
 /// (b - a) x (c - a) points to.
-/// Inline: the intersection test evaluates it up to 15 times per pair, and the flip repair tests
+/// Inline: the intersection test evaluates it up to 18 times per pair, and the flip repair tests
 /// pairs by the million.
 inline double orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
   return glm::dot(glm::cross(b - a, c - a), d - a);
