@@ -3,7 +3,9 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -11,7 +13,13 @@
 namespace sdm::test {
 
 std::filesystem::path scratchDir(const std::string& name) {
-  const auto dir = std::filesystem::path(SDM_BINARY_DIR) / "test-scratch" / name;
+  // One folder per test case as well: ctest runs test cases side by side, each in a process of
+  // its own, and two that share a helper (and so a name) must not clear each other's files.
+  const std::string testCase = Catch::getResultCapture().getCurrentTestName();
+  std::string readable;
+  for (char c : testCase.substr(0, 40)) readable += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  const auto dir = std::filesystem::path(SDM_BINARY_DIR) / "test-scratch" / name /
+                   (readable + "-" + std::to_string(std::hash<std::string>{}(testCase) % 1000000));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -6,7 +6,8 @@
 
 namespace sdm::test {
 
-/// A fresh, empty folder under build/test-scratch/<name>, removed and recreated on each call.
+/// A fresh, empty folder under build/test-scratch/<name>/<the running test case>, removed and
+/// recreated on each call.
 std::filesystem::path scratchDir(const std::string& name);
 
 struct CommandResult {
