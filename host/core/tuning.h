@@ -153,6 +153,10 @@ inline constexpr double kCrossingGridMovedFacesPerRoot = 2.0;
 /// the radius of a closest-point search: Embree's ball test rounds, and the face at that distance
 /// must still be visited.
 inline constexpr float kSearchBallSlack = 1.001f;
+/// Share (dimensionless) of the coordinates' magnitude by which a face's plane must lie beyond a
+/// closest-point search's radius before the face is passed over unmeasured: 80 times float
+/// rounding, so that a face the full measure finds inside is never passed over.
+inline constexpr float kPlaneTestSlack = 1e-5f;
 /// At least this many moved faces (count) between rebuilds, for small meshes.
 inline constexpr std::size_t kCrossingGridMinMovedFaces = 32;
 /// Cells (count) a face's box may meet before the crossing grid keeps it in the list every query

@@ -1,5 +1,9 @@
 #include "geometry/triangle_scene.h"
 
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -9,16 +13,33 @@
 namespace sdm {
 namespace {
 
+// Whether a face's plane lies farther than `radius` from the query: then so does the face. The
+// slack covers the rounding of this measure and of closestPointOnTriangle, so a face is passed
+// over only where the full measure would find it outside the ball too.
+struct PlaneTest {
+  const glm::vec4* planes = nullptr;
+  float slack = 0.0f;
+  PlaneTest(const glm::vec4* facePlanes, float extent, const glm::vec3& query)
+      : planes(facePlanes),
+        slack(tuning::kPlaneTestSlack * (extent + std::max({std::fabs(query.x), std::fabs(query.y), std::fabs(query.z)}))) {}
+  bool beyond(std::uint32_t face, const glm::vec3& query, float radius) const {
+    const glm::vec4& plane = planes[face];
+    return std::fabs(plane.x * query.x + plane.y * query.y + plane.z * query.z - plane.w) > radius + slack;
+  }
+};
+
 // Query state handed to Embree's point-query callback through userPtr (never globals).
 struct PointQueryState {
   const TriangleScene* scene;
   glm::vec3 query;
+  PlaneTest planes;
   SurfaceHit best;
 };
 
 template <typename Score>
 bool visitFace(RTCPointQueryFunctionArguments* args, PointQueryState* state, Score score) {
   const std::uint32_t face = args->primID;
+  if (state->planes.beyond(face, state->query, args->query->radius)) return false;
   const glm::uvec3 t = state->scene->triangles()[face];
   const auto p = state->scene->positions();
   SurfaceHit hit;
@@ -68,11 +89,13 @@ bool footInsideCallback(RTCPointQueryFunctionArguments* args) {
 struct AnyState {
   const TriangleScene* scene;
   glm::vec3 query;
+  PlaneTest planes;
   bool found = false;
 };
 
 bool anyCloserCallback(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<AnyState*>(args->userPtr);
+  if (state->planes.beyond(args->primID, state->query, args->query->radius)) return false;
   const glm::uvec3 t = state->scene->triangles()[args->primID];
   const auto p = state->scene->positions();
   const float distance = std::sqrt(closestPointOnTriangle(state->query, p[t.x], p[t.y], p[t.z]).distanceSquared);
@@ -122,6 +145,23 @@ TriangleScene::TriangleScene(std::span<const glm::vec3> positions, std::span<con
   rtcAttachGeometry(scene_, geometry_);
   rtcCommitScene(scene_);
   device.check("building a triangle scene");
+  computePlanes();
+}
+
+void TriangleScene::computePlanes() {
+  const auto p = positions();
+  planes_.resize(triangles_.size());
+  extent_ = 0.0f;
+  for (const glm::vec3& v : p) extent_ = std::max({extent_, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  // In double, so that a sliver's normal is as close to its plane as its corners allow.
+  tbb::parallel_for(std::size_t(0), triangles_.size(), [&](std::size_t f) {
+    const glm::uvec3 t = triangles_[f];
+    const glm::dvec3 a(p[t.x]), b(p[t.y]), c(p[t.z]);
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const double length = glm::length(n);
+    // No area: no plane, never passed over.
+    planes_[f] = length > 0.0 ? glm::vec4(glm::vec3(n / length), float(glm::dot(n / length, a))) : glm::vec4(0.0f);
+  });
 }
 
 TriangleScene::~TriangleScene() {
@@ -135,13 +175,14 @@ void TriangleScene::updatePositions(std::span<const glm::vec3> positions) {
   rtcCommitGeometry(geometry_);
   rtcCommitScene(scene_);
   EmbreeDevice::shared().check("updating a triangle scene");
+  computePlanes();
 }
 
 SurfaceHit TriangleScene::closestPoint(const glm::vec3& query, float maxDistance) const {
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  PointQueryState state{this, query, {}};
+  PointQueryState state{this, query, PlaneTest(planes_.data(), extent_, query), {}};
   rtcPointQuery(scene_, &pointQuery, &context, closestPointCallback, &state);
   return state.best;
 }
@@ -150,7 +191,7 @@ bool TriangleScene::anyCloserThan(const glm::vec3& query, float radius) const {
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, radius};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  AnyState state{this, query};
+  AnyState state{this, query, PlaneTest(planes_.data(), extent_, query)};
   rtcPointQuery(scene_, &pointQuery, &context, anyCloserCallback, &state);
   return state.found;
 }
@@ -159,7 +200,7 @@ SurfaceHit TriangleScene::closestUnlessCloserThan(const glm::vec3& query, float 
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  UnlessState state{{this, query, {}}, near};
+  UnlessState state{{this, query, PlaneTest(planes_.data(), extent_, query), {}}, near};
   rtcPointQuery(scene_, &pointQuery, &context, closestUnlessCallback, &state);
   return state.closest.best;
 }
@@ -168,7 +209,7 @@ SurfaceHit TriangleScene::nearestFootInside(const glm::vec3& query, float maxDis
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  PointQueryState state{this, query, {}};
+  PointQueryState state{this, query, PlaneTest(planes_.data(), extent_, query), {}};
   rtcPointQuery(scene_, &pointQuery, &context, footInsideCallback, &state);
   return state.best;
 }

@@ -4,6 +4,8 @@
 // faces near a point. Positions can be updated in place (refit) when the mesh moves.
 #include <embree3/rtcore.h>
 
+#include <glm/vec4.hpp>
+
 #include <functional>
 #include <span>
 #include <vector>
@@ -58,6 +60,11 @@ class TriangleScene {
   std::vector<float> vertices_;  // x y z per vertex, padded: Embree reads 16 bytes past the last
   std::size_t vertexCount_ = 0;
   std::vector<glm::uvec3> triangles_;
+  // Per face, its unit normal (xyz) and its plane's offset along it (w): a face whose plane lies
+  // beyond the search ball is passed over before its closest point is computed.
+  std::vector<glm::vec4> planes_;
+  float extent_ = 0.0f;  // largest coordinate magnitude, which scales the rounding of both measures
+  void computePlanes();
   RTCScene scene_ = nullptr;
   RTCGeometry geometry_ = nullptr;
 };
