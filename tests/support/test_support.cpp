@@ -3,7 +3,6 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
-#include <cctype>
 #include <cstdio>
 #include <functional>
 #include <fstream>
@@ -16,10 +15,9 @@ std::filesystem::path scratchDir(const std::string& name) {
   // One folder per test case as well: ctest runs test cases side by side, each in a process of
   // its own, and two that share a helper (and so a name) must not clear each other's files.
   const std::string testCase = Catch::getResultCapture().getCurrentTestName();
-  std::string readable;
-  for (char c : testCase.substr(0, 40)) readable += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
-  const auto dir = std::filesystem::path(SDM_BINARY_DIR) / "test-scratch" / name /
-                   (readable + "-" + std::to_string(std::hash<std::string>{}(testCase) % 1000000));
+  char folder[16];
+  std::snprintf(folder, sizeof folder, "%08zx", std::hash<std::string>{}(testCase) & 0xffffffffu);
+  const auto dir = std::filesystem::path(SDM_BINARY_DIR) / "test-scratch" / name / folder;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

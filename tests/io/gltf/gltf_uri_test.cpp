@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/errors.h"
+#include "io/gltf/gltf_message.h"
 #include "io/gltf/gltf_test_assets.h"
 #include "io/mesh_io.h"
 #include "io/io_test_helpers.h"
@@ -91,8 +92,10 @@ TEST_CASE("glTF uris: an absolute uri says the same whether its file exists or n
   const std::string missing = (layout.root / "secret" / "absent.bin").string();
   std::string a = refusal(withUris(layout, "there", there));
   std::string b = refusal(withUris(layout, "missing", missing));
-  a.replace(a.find(there), there.size(), "URI");
-  b.replace(b.find(missing), missing.size(), "URI");
+  // The message shows a long uri cut short: each is replaced as it is shown.
+  const auto shown = [](const std::string& uri) { return sdm::gltf::printable(uri); };
+  a.replace(a.find(shown(there)), shown(there).size(), "URI");
+  b.replace(b.find(shown(missing)), shown(missing).size(), "URI");
   a.replace(a.find("there.gltf"), 10, "X.gltf");
   b.replace(b.find("missing.gltf"), 12, "X.gltf");
   CHECK(a == b);
