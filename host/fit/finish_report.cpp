@@ -1,9 +1,35 @@
 #include "fit/finish_report.h"
 
+#include <string>
+
 namespace sdm {
 namespace {
 
 const char* mapMethod(bool radial) { return radial ? "radial" : "progressive embedding"; }
+
+// "1 face", "2 faces": n and the noun that goes with it.
+std::string counted(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+// The sentence of a fit that is not fold-free: how many faces are left after how many attempts,
+// and whether they lie where the target crosses itself.
+std::string notFoldFree(std::size_t left, std::size_t attempts, std::size_t involved, const std::optional<TargetCrossings>& crossings) {
+  std::string words = counted(left, "face is", "faces are") + " left flipped or crossing after " + std::to_string(attempts) +
+                      " attempts (the fewest of any attempt): the template's vertices could not be placed fold-free there. ";
+  const std::string tooThin = "most often, parts there are too thin for the template's faces";
+  if (!crossings || crossings->pairs == 0) {
+    words += "The target does not cross itself: " + tooThin;
+  } else {
+    const std::size_t there = crossings->facesThere;
+    const std::string where =
+        " where the target crosses itself (" + counted(crossings->pairs, "pair of its faces meets", "pairs of its faces meet") + ")";
+    if (there == 0) words += "None of the " + counted(involved, "face", "faces") + " involved lies" + where + ": " + tooThin;
+    else if (there == involved) words += (involved == 1 ? std::string("The face involved lies") : "All " + std::to_string(involved) + " faces involved lie") + where;
+    else words += std::to_string(there) + " of the " + std::to_string(involved) + " faces involved lie" + where;
+    if (there > 0) words += ", where a fit that lies on the target can hardly help crossing";
+    if (there > 0 && there < involved) words += "; for the others, " + tooThin;
+  }
+  return words + " (quality.flipped_face_list and quality.self_intersecting_pair_list say where)";
+}
 
 }  // namespace
 
@@ -54,12 +80,13 @@ nlohmann::json FinishReport::toJson() const {
   // attempt kept has the fewest bad faces of all, the first included.
   const std::size_t left = a.repairs.badFaces();
   j["fold_free"] = left == 0;
-  if (left > 0)
-    j["not_fold_free"] = std::to_string(left) + " faces are left flipped or crossing after " +
-                         std::to_string(badFacesPerAttempt.size()) +
-                         " attempts (the fewest of any attempt): the template's vertices could not be placed fold-free "
-                         "there (a target that crosses itself, or parts too thin for the template's faces; "
-                         "quality.flipped_face_list and quality.self_intersecting_pair_list say where)";
+  if (left > 0) {
+    const std::size_t involved = a.repairs.flips ? a.repairs.flips->remaining.size() : 0;
+    j["not_fold_free"] = notFoldFree(left, badFacesPerAttempt.size(), involved, targetCrossings);
+    if (targetCrossings)
+      j["target_crossings"] = {{"pairs", targetCrossings->pairs}, {"bad_faces_there", targetCrossings->facesThere},
+                               {"bad_faces", involved}};
+  }
   j["features_forced"] = featuresForced;
   j["parameters"] = {{"sweeps", parameters.sweeps},
                      {"pull_sweeps", parameters.pullSweeps},

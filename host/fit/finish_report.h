@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fit/finish_stages.h"
+#include "surface/target_crossings.h"
 
 namespace sdm {
 
@@ -40,6 +41,8 @@ struct FinishReport {
   FinishAttempt chosen;                      // the attempt with the fewest bad faces
   std::vector<std::size_t> badFacesPerAttempt;
   std::size_t featuresForced = 0;            // features put on their points although a face turned over
+  /// Where the chosen attempt leaves bad faces: how many of them lie where the target crosses itself.
+  std::optional<TargetCrossings> targetCrossings;
   FinishParameters parameters;
   double seconds = 0.0;                      // the whole finish, every attempt
 

@@ -164,6 +164,9 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
     result.positions[f.vertex] = target.closest(f.point).point;
     ++report.featuresForced;
   }
+  // Where faces are left bad, whether the target crosses itself there.
+  if (report.chosen.repairs.badFaces() > 0 && report.chosen.repairs.flips)
+    report.targetCrossings = crossingsNear(target, result.positions, triangles, report.chosen.repairs.flips->remaining);
   // On a primitive, the exact surface (the lift lies on its tessellation).
   if (target.isExact())
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { result.positions[v] = target.closest(result.positions[v]).point; });

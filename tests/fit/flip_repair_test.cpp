@@ -122,6 +122,12 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
   CHECK(run.outcome.report["finish"]["fold_free"] == false);
   CHECK_THAT(run.outcome.report["finish"]["not_fold_free"].get<std::string>(),
              Catch::Contains(std::to_string(best) + " faces are left") && Catch::Contains(std::to_string(bad.size()) + " attempts"));
+  // It says where: the faces left bad lie where the cap passes through the sphere.
+  const nlohmann::json& crossings = run.outcome.report["finish"]["target_crossings"];
+  CHECK(crossings["pairs"].get<std::size_t>() > 0);
+  CHECK(crossings["bad_faces_there"].get<std::size_t>() > 0);
+  CHECK(crossings["bad_faces_there"].get<std::size_t>() <= crossings["bad_faces"].get<std::size_t>());
+  CHECK_THAT(run.outcome.report["finish"]["not_fold_free"].get<std::string>(), Catch::Contains("where the target crosses itself"));
   // Without retries: the first attempt only, with the first count.
   options.finishRetries = 0;
   const test::FitRun once = test::runFitJob("sphere:L2", target, options);

@@ -23,7 +23,7 @@ const rows = files.map((file) => {
   if (existsSync(`${file}.timeout`)) return { ...row, status: "timeout", seconds: Number(readFileSync(`${file}.timeout`, "utf8")), misses: ["timeout"] };
   if (!existsSync(file)) return { ...row, status: "failed", seconds: NaN, misses: ["failed"] };
   const r = JSON.parse(readFileSync(file, "utf8"));
-  return { ...row, status: "ok", seconds: r.wall_seconds, memory: r.peak_memory_mb, q: r.quality, misses: misses(r.quality, { onPrimitive: row.kind === "mesh -> sphere" }) };
+  return { ...row, status: "ok", seconds: r.wall_seconds, memory: r.peak_memory_mb, q: r.quality, crossings: r.finish?.target_crossings, misses: misses(r.quality, { onPrimitive: row.kind === "mesh -> sphere" }) };
 });
 
 const median = (xs) => {
@@ -71,20 +71,25 @@ for (const kind of ["sphere:L4 -> mesh", "sphere:L5 -> mesh", "mesh -> sphere", 
   const ok = rs.filter((r) => r.misses.length === 0).length;
   lines.push(`- ${kind}: ${ok} of ${rs.length} meet every target; median ${fmt(median(seconds(rs)))}, worst ${fmt(worst(rs).seconds)} (${label(worst(rs))}).`);
 }
+const notFoldFree = rows.filter((r) => r.crossings);
+const allThere = notFoldFree.filter((r) => r.crossings.bad_faces > 0 && r.crossings.bad_faces_there === r.crossings.bad_faces).length;
+const someThere = notFoldFree.filter((r) => r.crossings.bad_faces_there > 0).length;
+lines.push(`- Not fold-free: ${notFoldFree.length} cases; in ${allThere} of them every face left bad lies where the target crosses itself, in ${someThere} some do (the report's \`finish.target_crossings\`).`);
 lines.push("");
 lines.push("## Cases");
 lines.push("");
-lines.push("| case | kind | seed | flipped | crossing pairs | degenerate | coverage | p95 out->target | max out->target | time | peak memory | misses |");
-lines.push("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |");
+lines.push("| case | kind | seed | flipped | crossing pairs | degenerate | coverage | p95 out->target | max out->target | bad faces where the target crosses itself | time | peak memory | misses |");
+lines.push("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |");
 for (const r of rows) {
   if (r.status !== "ok") {
-    lines.push(`| ${r.name} | ${r.kind} | ${r.seed} | | | | | | | ${r.status === "timeout" ? `> ${r.seconds} s` : "-"} | | ${r.status} |`);
+    lines.push(`| ${r.name} | ${r.kind} | ${r.seed} | | | | | | | | ${r.status === "timeout" ? `> ${r.seconds} s` : "-"} | | ${r.status} |`);
     continue;
   }
   const q = r.q;
   lines.push(
     `| ${r.name} | ${r.kind} | ${r.seed} | ${q.flipped_faces} | ${q.self_intersecting_pairs} | ${q.degenerate_faces} | ${(100 * q.coverage).toFixed(2)} % | ` +
-      `${q.output_to_target.p95_percent.toFixed(3)} % | ${q.output_to_target.max_percent.toFixed(2)} % | ${fmt(r.seconds)} | ${r.memory.toFixed(0)} MB | ${r.misses.join(", ") || "-"} |`,
+      `${q.output_to_target.p95_percent.toFixed(3)} % | ${q.output_to_target.max_percent.toFixed(2)} % | ` +
+      `${r.crossings ? `${r.crossings.bad_faces_there} of ${r.crossings.bad_faces}` : "-"} | ${fmt(r.seconds)} | ${r.memory.toFixed(0)} MB | ${r.misses.join(", ") || "-"} |`,
   );
 }
 console.log(lines.join("\n"));
