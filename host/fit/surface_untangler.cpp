@@ -95,7 +95,9 @@ class Untangler {
   };
 
   Totals evaluate(const EnergyParameters& e) const {
-    return tbb::parallel_reduce(
+    // Deterministic: the energy steers the step size, and a sum split as the threads happen to
+    // steal work would differ in its last bits from run to run.
+    return tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, triangles_.size(), 1024), Totals{},
         [&](const tbb::blocked_range<std::size_t>& range, Totals totals) {
           for (std::size_t f = range.begin(); f < range.end(); ++f) {
