@@ -218,6 +218,10 @@ inline constexpr std::size_t kRefineLongPassMaxBadFaces = 40;
 /// Area weight of a local refinement's relaxation, times the finish's own: size counts more than
 /// shape there.
 inline constexpr double kRefineAreaWeight = 4.0;
+/// A template whose every vertex lies within this share of the target's diagonal of the target
+/// starts the finish where it is: the largest distance a fit may keep from its target (the max
+/// target of docs/fitting.md), so such a template already lies on it.
+inline constexpr double kOnTargetStartShare = 0.02;
 /// Attempts again (count) from a tilted turn while faces are left flipped or crossing.
 inline constexpr int kFinishRetries = 2;
 /// Tilt (degrees) of a retry's turn: another start, still close to the learned correspondences.

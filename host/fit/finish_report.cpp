@@ -75,7 +75,9 @@ nlohmann::json FinishReport::toJson() const {
                            {"flipped_after", r.surface->flippedAfter},   {"intersecting_after", r.surface->intersectingAfter},
                            {"moves", r.surface->moves},                  {"seconds", r.surface->seconds}};
 
-  j["attempts"] = {{"bad_faces", badFacesPerAttempt}, {"retries", parameters.retries}};
+  j["attempts"] = {{"bad_faces", badFacesPerAttempt},
+                   {"retries", parameters.retries},
+                   {"first_start", startedOnTarget ? "template on the target" : "template's sphere map"}};
   // Said in words where the template's vertices could not be placed fold-free on this target: the
   // attempt kept has the fewest bad faces of all, the first included.
   const std::size_t left = a.repairs.badFaces();

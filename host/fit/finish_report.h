@@ -38,6 +38,9 @@ struct FinishReport {
   bool targetMapAlongsideLearning = false;
   SphereMapStage templateMap;
   bool templateMapShared = false;  // computed once for a batch of fits, before this one
+  /// The first attempt started from the template's own positions on the target, not from its
+  /// sphere map (fold_free_finish.cpp, onTargetStart); the retries start from the sphere map.
+  bool startedOnTarget = false;
   FinishAttempt chosen;                      // the attempt with the fewest bad faces
   std::vector<std::size_t> badFacesPerAttempt;
   std::size_t featuresForced = 0;            // features put on their points although a face turned over

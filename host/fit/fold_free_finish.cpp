@@ -11,6 +11,7 @@
 
 #include "core/stopwatch.h"
 #include "geometry/best_rotation.h"
+#include "param/sphere_embedding.h"
 #include "param/spherical_atlas.h"
 
 namespace sdm {
@@ -50,13 +51,13 @@ class SharedProgress final : public ProgressSink {
 };
 
 // One attempt, every stage from the turn on.
-AttemptOutcome attemptFrom(const FinishProblem& problem, const TemplateSphereMap& templateMap, const glm::dmat3& turn,
+AttemptOutcome attemptFrom(const FinishProblem& problem, std::span<const glm::dvec3> startMap, const glm::dmat3& turn,
                            const Correspondences& correspondences, const SphereLearningInputs& learning,
                            ProgressSink& progress) {
   AttemptOutcome out;
   FinishAttempt& s = out.stages;
   ReferenceShapes reference;
-  s.start = startOnSphere(problem, templateMap.sphere, turn, learning, out.mesh, progress);
+  s.start = startOnSphere(problem, startMap, turn, learning, out.mesh, progress);
   s.relax = relaxOnTarget(problem, correspondences, out.mesh, reference, progress);
   s.features = placeFeatures(problem, correspondences, reference, out.mesh, progress);
   s.repairs = repairLifted(problem, s.features.pinned, out.mesh, progress);
@@ -76,7 +77,7 @@ std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
   std::thread beside([&] {
     SharedProgress sink(progress, lock, &dropSecond);
     try {
-      later = attemptFrom(problem, templateMap, second, correspondences, learning, sink);
+      later = attemptFrom(problem, templateMap.sphere, second, correspondences, learning, sink);
     } catch (const SharedProgress::Dropped&) {
     } catch (...) {
       laterError = std::current_exception();
@@ -85,7 +86,7 @@ std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
   SharedProgress sink(progress, lock);
   std::optional<AttemptOutcome> now;
   try {
-    now = attemptFrom(problem, templateMap, first, correspondences, learning, sink);
+    now = attemptFrom(problem, templateMap.sphere, first, correspondences, learning, sink);
   } catch (...) {
     dropSecond = true;
     beside.join();
@@ -96,6 +97,23 @@ std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
   if (dropSecond) return {std::move(*now), std::nullopt};
   if (laterError) std::rethrow_exception(laterError);
   return {std::move(*now), std::move(later)};
+}
+
+// A template that already lies on the target (a fit fitted again, a template made close to its
+// scan) starts where it is: its own positions, taken to their closest target points and onto the
+// target's sphere, when every vertex lies within tuning::kOnTargetStartShare of the target and no
+// face turns over on the sphere. Those points are then also the correspondences the relaxation
+// is pulled toward, so that the template keeps its own correspondence.
+std::optional<Correspondences> onTargetStart(const FinishProblem& problem) {
+  const float reach = float(tuning::kOnTargetStartShare * problem.target.diagonal());
+  std::atomic<bool> far{false};
+  tbb::parallel_for(std::size_t(0), problem.rest.size(), [&](std::size_t v) {
+    if (!far.load(std::memory_order_relaxed) && problem.target.closest(problem.rest[v]).distance > reach) far = true;
+  });
+  if (far) return std::nullopt;
+  Correspondences own = learnedCorrespondences(problem, problem.rest);
+  if (countInvertedOnSphere(own.onSphere, problem.triangles) > 0) return std::nullopt;
+  return own;
 }
 
 }  // namespace
@@ -134,7 +152,10 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
 
   // 3-6, and again from the turn tilted a little while faces are left flipped or crossing; the
   // attempt with the fewest is kept (which faces are left turns on small differences).
-  AttemptOutcome best = attemptFrom(problem, own, turn, correspondences, learning, progress);
+  const std::optional<Correspondences> onTarget = onTargetStart(problem);
+  report.startedOnTarget = onTarget.has_value();
+  AttemptOutcome best = onTarget ? attemptFrom(problem, onTarget->onSphere, glm::dmat3(1.0), *onTarget, learning, progress)
+                                 : attemptFrom(problem, own.sphere, turn, correspondences, learning, progress);
   report.badFacesPerAttempt = {best.stages.repairs.badFaces()};
   auto consider = [&](AttemptOutcome&& next) {
     report.badFacesPerAttempt.push_back(next.stages.repairs.badFaces());
@@ -148,7 +169,7 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
       if (after) consider(std::move(*after));
       k += 2;
     } else {
-      consider(attemptFrom(problem, own, tilted(turn, options.seed, k), correspondences, learning, progress));
+      consider(attemptFrom(problem, own.sphere, tilted(turn, options.seed, k), correspondences, learning, progress));
       ++k;
     }
   }

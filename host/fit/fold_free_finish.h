@@ -8,7 +8,8 @@
 //  2. each template vertex's learned position, taken to its closest target point, gives a sphere
 //     point: the correspondence the learning found;
 //  3. the template's own sphere map, rotated to best match those points, is a valid start: every
-//     face positive, the surface covered once;
+//     face positive, the surface covered once (a template that already lies on the target starts
+//     from its own closest points there instead, when no face turns over on the sphere);
 //  4. vertices move on the sphere (the barrier energy never lets a face turn over) while the
 //     energy is measured on the target, pulled toward the learned correspondences at first and
 //     toward feature points throughout (lifted_relaxation.h);
