@@ -13,8 +13,9 @@ std::string counted(std::size_t n, const char* one, const char* many) { return s
 // The sentence of a fit that is not fold-free: how many faces are left after how many attempts,
 // and whether they lie where the target crosses itself.
 std::string notFoldFree(std::size_t left, std::size_t attempts, std::size_t involved, const std::optional<TargetCrossings>& crossings) {
-  std::string words = counted(left, "face is", "faces are") + " left flipped or crossing after " + std::to_string(attempts) +
-                      " attempts (the fewest of any attempt): the template's vertices could not be placed fold-free there. ";
+  std::string words = counted(left, "face is", "faces are") + " left flipped or crossing after " +
+                      (attempts == 1 ? std::string("1 attempt") : std::to_string(attempts) + " attempts (the fewest of any attempt)") +
+                      ": the template's vertices could not be placed fold-free there. ";
   const std::string tooThin = "most often, parts there are too thin for the template's faces";
   if (!crossings || crossings->pairs == 0) {
     words += "The target does not cross itself: " + tooThin;
@@ -22,7 +23,9 @@ std::string notFoldFree(std::size_t left, std::size_t attempts, std::size_t invo
     const std::size_t there = crossings->facesThere;
     const std::string where =
         " where the target crosses itself (" + counted(crossings->pairs, "pair of its faces meets", "pairs of its faces meet") + ")";
-    if (there == 0) words += "None of the " + counted(involved, "face", "faces") + " involved lies" + where + ": " + tooThin;
+    if (there == 0)
+      words += (involved == 1 ? std::string("The face involved does not lie") : "None of the " + std::to_string(involved) + " faces involved lies") +
+               where + ": " + tooThin;
     else if (there == involved) words += (involved == 1 ? std::string("The face involved lies") : "All " + std::to_string(involved) + " faces involved lie") + where;
     else words += std::to_string(there) + " of the " + std::to_string(involved) + " faces involved lie" + where;
     if (there > 0) words += ", where a fit that lies on the target can hardly help crossing";

@@ -59,3 +59,32 @@ TEST_CASE("the finish report writes the far-point pass apart from the coverage p
   CHECK(j["far_point_repair"]["moves"] == 132);
   CHECK(j["far_point_repair"]["rounds"] == 8);
 }
+
+TEST_CASE("the finish report says in words what is left, in the singular for one face and one attempt", "[fit][report]") {
+  FinishReport report;
+  FlipRepairResult flips;
+  flips.flippedAfter = 1;
+  flips.remaining = {12};
+  report.chosen.repairs.flips = flips;
+  report.badFacesPerAttempt = {1};
+  report.targetCrossings = TargetCrossings{3, 0};
+  nlohmann::json j = report.toJson();
+  CHECK(j["fold_free"] == false);
+  CHECK(j["attempts"]["first_start"] == "template's sphere map");
+  CHECK_THAT(j["not_fold_free"].get<std::string>(), Catch::StartsWith("1 face is left flipped or crossing after 1 attempt: "));
+  CHECK_THAT(j["not_fold_free"].get<std::string>(),
+             Catch::Contains("The face involved does not lie where the target crosses itself (3 pairs of its faces meet)"));
+
+  flips.flippedAfter = 2;
+  flips.remaining = {12, 40};
+  report.chosen.repairs.flips = flips;
+  report.badFacesPerAttempt = {4, 2, 3};
+  report.targetCrossings = TargetCrossings{1, 0};
+  report.startedOnTarget = true;
+  j = report.toJson();
+  CHECK(j["attempts"]["first_start"] == "template on the target");
+  CHECK_THAT(j["not_fold_free"].get<std::string>(),
+             Catch::StartsWith("2 faces are left flipped or crossing after 3 attempts (the fewest of any attempt): "));
+  CHECK_THAT(j["not_fold_free"].get<std::string>(),
+             Catch::Contains("None of the 2 faces involved lies where the target crosses itself (1 pair of its faces meets)"));
+}
