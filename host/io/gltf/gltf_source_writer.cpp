@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "io/gltf/gltf_accessor.h"
 #include "io/gltf/gltf_buffer_builder.h"
+#include "io/gltf/gltf_prune.h"
 
 namespace sdm::gltf {
 namespace {
@@ -217,7 +218,7 @@ GltfOutput writeFromSource(const GltfDocument& source, const Mesh& mesh) {
     droppedDraco |= rewritePrimitive(source, instance, primitive, mesh, scalars, builder);
   }
   if (droppedDraco && !anyPrimitiveUses(out, kDraco)) removeFromList(out, "extensionsUsed", kDraco);
-  output.buffer = std::move(builder.bytes());
+  output.buffer = pruneUnusedData(out, builder.bytes());
   return output;
 }
 

@@ -264,7 +264,7 @@ std::vector<std::uint8_t> tinyPng() {
 }
 
 std::filesystem::path saveRichAsset(const std::filesystem::path& folder, const std::string& stem,
-                                    Packaging packaging) {
+                                    Packaging packaging, bool unknownExtension) {
   AssetBuilder asset;
   const std::size_t n = 6;
   Json primitive = octahedronPrimitive(asset);
@@ -304,9 +304,9 @@ std::filesystem::path saveRichAsset(const std::filesystem::path& folder, const s
   asset.json["meshes"].push_back({{"name", "plain"}, {"primitives", Json::array({plain})}});
   const int joint = asset.addNode({{"name", "joint"}, {"rotation", {0, 0, 0, 1}}}, true);
   asset.addNode({{"name", "body"}, {"mesh", 0}, {"skin", 0}, {"extras", {{"id", 42}}}}, true);
-  const int child = asset.addNode(
-      {{"name", "child"}, {"mesh", 1}, {"scale", {2, 2, 2}}, {"extensions", {{"EXT_sdm_test", {{"x", 1}}}}}},
-      false);
+  Json childNode = {{"name", "child"}, {"mesh", 1}, {"scale", {2, 2, 2}}};
+  if (unknownExtension) childNode["extensions"] = {{"EXT_sdm_test", {{"x", 1}}}};
+  const int child = asset.addNode(std::move(childNode), false);
   asset.addNode({{"name", "root"},
                  {"translation", {5, 0, 0}},
                  {"rotation", {0, 0.38268343, 0, 0.9238795}},
@@ -335,7 +335,8 @@ std::filesystem::path saveRichAsset(const std::filesystem::path& folder, const s
   const std::string imageUri =
       packaging == Packaging::DataUri ? "data:image/png;base64," + base64(png) : stem + ".png";
   asset.json["images"] = Json::array({Json::object({{"uri", imageUri}, {"name", "pixel"}})});
-  asset.json["extensionsUsed"] = {"KHR_materials_emissive_strength", "EXT_sdm_test"};
+  asset.json["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+  if (unknownExtension) asset.json["extensionsUsed"].push_back("EXT_sdm_test");
   asset.json["extras"] = {{"author", "sdm tests"}};
   if (packaging != Packaging::DataUri)
     writeFile(folder / (stem + ".png"), std::string(png.begin(), png.end()));

@@ -81,9 +81,10 @@ std::vector<std::uint8_t> tinyPng();
 /// The asset with "everything": material with a texture (a PNG file, or a data URI when the
 /// packaging is DataUri), sampler, TANGENT,
 /// JOINTS_0/WEIGHTS_0 with a skin, an animation, a morph target, node hierarchy, extras and an
-/// extension. Saved in `folder` with its image beside it.
+/// extension (one unknown to the writer, EXT_sdm_test on a node, unless `unknownExtension` is
+/// false). Saved in `folder` with its image beside it.
 std::filesystem::path saveRichAsset(const std::filesystem::path& folder, const std::string& stem,
-                                    Packaging packaging);
+                                    Packaging packaging, bool unknownExtension = true);
 
 /// Signed volume (positive when faces point outward).
 double signedVolume(const Mesh& mesh);

@@ -74,6 +74,13 @@ void buildCorpus(Corpus& corpus) {
   for (auto& p : rich.positions) p = p * 0.9f + glm::vec3(0.1f);
   rich.scalars.push_back({"_ERROR", std::vector<float>(rich.vertexCount(), -0.25f)});
   corpus.writeBoth(rich, "rich-moved");
+  // Written back twice with no unknown extension: the replaced data is dropped (gltf_prune.h).
+  Mesh known = readMesh(saveRichAsset(dir, "rich-known", Packaging::Glb, false));
+  for (auto& p : known.positions) p *= 1.01f;
+  writeMesh(known, dir / "rich-known-once.glb");
+  Mesh again = readMesh(dir / "rich-known-once.glb");
+  for (auto& p : again.positions) p *= 1.01f;
+  corpus.writeBoth(again, "rich-known-twice");
 
   // Meshes made in memory, and real ones from the CGAL data set.
   corpus.writeBoth(makeGridSphere(8, 12), "grid-small");
