@@ -65,11 +65,20 @@ AttemptOutcome attemptFrom(const FinishProblem& problem, std::span<const glm::dv
   return out;
 }
 
-// Attempts `first` and `second` (by their turns) side by side. The second is what a retry after
+// Where an attempt starts: sphere positions, the turn applied to them, and the correspondences its
+// relaxation is pulled toward.
+struct AttemptStart {
+  std::span<const glm::dvec3> map;
+  glm::dmat3 turn{1.0};
+  const Correspondences* pull = nullptr;
+};
+
+// Attempts `first` and `second` side by side. The second is what a retry after
 // the first would compute; it is dropped (nullopt) when the first leaves no bad face.
-std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
-    const FinishProblem& problem, const TemplateSphereMap& templateMap, const glm::dmat3& first, const glm::dmat3& second,
-    const Correspondences& correspondences, const SphereLearningInputs& learning, ProgressSink& progress) {
+std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(const FinishProblem& problem, const AttemptStart& first,
+                                                                      const AttemptStart& second,
+                                                                      const SphereLearningInputs& learning,
+                                                                      ProgressSink& progress) {
   std::mutex lock;
   std::atomic<bool> dropSecond{false};
   std::optional<AttemptOutcome> later;
@@ -77,7 +86,7 @@ std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
   std::thread beside([&] {
     SharedProgress sink(progress, lock, &dropSecond);
     try {
-      later = attemptFrom(problem, templateMap.sphere, second, correspondences, learning, sink);
+      later = attemptFrom(problem, second.map, second.turn, *second.pull, learning, sink);
     } catch (const SharedProgress::Dropped&) {
     } catch (...) {
       laterError = std::current_exception();
@@ -86,7 +95,7 @@ std::pair<AttemptOutcome, std::optional<AttemptOutcome>> twoAttempts(
   SharedProgress sink(progress, lock);
   std::optional<AttemptOutcome> now;
   try {
-    now = attemptFrom(problem, templateMap.sphere, first, correspondences, learning, sink);
+    now = attemptFrom(problem, first.map, first.turn, *first.pull, learning, sink);
   } catch (...) {
     dropSecond = true;
     beside.join();
@@ -154,30 +163,31 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   // attempt with the fewest is kept (which faces are left turns on small differences).
   const std::optional<Correspondences> onTarget = onTargetStart(problem);
   report.startedOnTarget = onTarget.has_value();
-  AttemptOutcome best = onTarget ? attemptFrom(problem, onTarget->onSphere, glm::dmat3(1.0), *onTarget, learning, progress)
-                                 : attemptFrom(problem, own.sphere, turn, correspondences, learning, progress);
-  report.badFacesPerAttempt = {best.stages.repairs.badFaces()};
+  std::vector<AttemptStart> starts = {onTarget ? AttemptStart{onTarget->onSphere, glm::dmat3(1.0), &*onTarget}
+                                               : AttemptStart{own.sphere, turn, &correspondences}};
+  for (int k = 1; k <= options.retries; ++k) starts.push_back({own.sphere, tilted(turn, options.seed, k), &correspondences});
+  std::optional<AttemptOutcome> best;
   auto consider = [&](AttemptOutcome&& next) {
     report.badFacesPerAttempt.push_back(next.stages.repairs.badFaces());
-    if (next.stages.repairs.badFaces() < best.stages.repairs.badFaces()) best = std::move(next);
+    if (!best || next.stages.repairs.badFaces() < best->stages.repairs.badFaces()) best = std::move(next);
   };
-  for (int k = 1; k <= options.retries && best.stages.repairs.badFaces() > 0;) {
-    if (options.retriesSideBySide && k < options.retries) {
-      auto [next, after] = twoAttempts(problem, own, tilted(turn, options.seed, k), tilted(turn, options.seed, k + 1),
-                                       correspondences, learning, progress);
+  for (std::size_t i = 0; i < starts.size() && (!best || best->stages.repairs.badFaces() > 0);) {
+    // The first attempt runs alone: most fits need no retry, and one beside it would slow it.
+    if (options.retriesSideBySide && i > 0 && i + 1 < starts.size()) {
+      auto [next, after] = twoAttempts(problem, starts[i], starts[i + 1], learning, progress);
       consider(std::move(next));
       if (after) consider(std::move(*after));
-      k += 2;
+      i += 2;
     } else {
-      consider(attemptFrom(problem, own.sphere, tilted(turn, options.seed, k), correspondences, learning, progress));
-      ++k;
+      consider(attemptFrom(problem, starts[i].map, starts[i].turn, *starts[i].pull, learning, progress));
+      ++i;
     }
   }
-  report.chosen = std::move(best.stages);
+  report.chosen = std::move(best->stages);
 
   const std::size_t n = rest.size();
   result.positions.resize(n);
-  for (std::size_t v = 0; v < n; ++v) result.positions[v] = glm::vec3(best.mesh.surface[v]);
+  for (std::size_t v = 0; v < n; ++v) result.positions[v] = glm::vec3(best->mesh.surface[v]);
   // Constraints come first: a feature that could not be placed without turning a face over is
   // put on its point anyway (the report counts these).
   for (const FinishFeature& f : features) {
