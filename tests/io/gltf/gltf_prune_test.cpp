@@ -14,15 +14,6 @@ namespace {
 
 const tinygltf::Model& modelOf(const Mesh& mesh) { return dynamic_cast<const GltfDocument&>(*mesh.source).model; }
 
-// The bytes of an accessor as stored (the test assets pack every accessor tightly).
-std::vector<std::uint8_t> storedBytes(const tinygltf::Model& model, int index) {
-  const auto& accessor = model.accessors.at(std::size_t(index));
-  const auto& view = model.bufferViews.at(std::size_t(accessor.bufferView));
-  const auto& data = model.buffers.at(std::size_t(view.buffer)).data;
-  const auto first = data.begin() + long(view.byteOffset + accessor.byteOffset);
-  return {first, first + long(view.byteLength - accessor.byteOffset)};
-}
-
 // The mesh read from `from`, moved a little, written to `to` and read back.
 Mesh movedCopy(const std::filesystem::path& from, const std::filesystem::path& to) {
   Mesh mesh = readMesh(from);
@@ -52,25 +43,19 @@ TEST_CASE("a glTF written back twice is no larger than written back once, and ke
 
   // What the writer did not replace points at the source's very bytes after the renumbering.
   const auto& from = modelOf(original);
+  checkKeptAttributes(from, second);
   for (std::size_t m = 0; m < from.meshes.size(); ++m) {
     const auto& before = from.meshes[m].primitives[0];
     const auto& after = second.meshes[m].primitives[0];
-    for (const auto& [name, accessor] : before.attributes) {
-      if (name == "POSITION" || name == "NORMAL") continue;
-      INFO("mesh " << m << " attribute " << name);
-      REQUIRE(after.attributes.count(name) == 1);
-      CHECK(storedBytes(second, after.attributes.at(name)) == storedBytes(from, accessor));
-    }
-    CHECK(storedBytes(second, after.indices) == storedBytes(from, before.indices));
     REQUIRE(after.targets.size() == before.targets.size());
     for (std::size_t t = 0; t < before.targets.size(); ++t)
-      CHECK(storedBytes(second, after.targets[t].at("POSITION")) == storedBytes(from, before.targets[t].at("POSITION")));
+      CHECK(accessorBytes(second, after.targets[t].at("POSITION")) == accessorBytes(from, before.targets[t].at("POSITION")));
   }
-  CHECK(storedBytes(second, second.skins.at(0).inverseBindMatrices) == storedBytes(from, from.skins.at(0).inverseBindMatrices));
+  CHECK(accessorBytes(second, second.skins.at(0).inverseBindMatrices) == accessorBytes(from, from.skins.at(0).inverseBindMatrices));
   const auto& samplerBefore = from.animations.at(0).samplers.at(0);
   const auto& samplerAfter = second.animations.at(0).samplers.at(0);
-  CHECK(storedBytes(second, samplerAfter.input) == storedBytes(from, samplerBefore.input));
-  CHECK(storedBytes(second, samplerAfter.output) == storedBytes(from, samplerBefore.output));
+  CHECK(accessorBytes(second, samplerAfter.input) == accessorBytes(from, samplerBefore.input));
+  CHECK(accessorBytes(second, samplerAfter.output) == accessorBytes(from, samplerBefore.output));
   const auto& view = second.bufferViews.at(std::size_t(second.images.at(0).bufferView));
   const auto& data = second.buffers.at(0).data;
   CHECK(std::vector<std::uint8_t>(data.begin() + long(view.byteOffset), data.begin() + long(view.byteOffset + view.byteLength)) ==

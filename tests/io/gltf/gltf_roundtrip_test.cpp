@@ -28,23 +28,6 @@ void requireSamePositions(const Mesh& a, const Mesh& b) {
   }
 }
 
-/// The raw bytes of an accessor (tightly packed), for bit-exact comparisons.
-std::vector<std::uint8_t> accessorBytes(const tinygltf::Model& model, int index) {
-  const auto& accessor = model.accessors.at(std::size_t(index));
-  const auto& view = model.bufferViews.at(std::size_t(accessor.bufferView));
-  const std::size_t element =
-      std::size_t(tinygltf::GetComponentSizeInBytes(std::uint32_t(accessor.componentType)) *
-                  tinygltf::GetNumComponentsInType(std::uint32_t(accessor.type)));
-  const std::size_t stride = view.byteStride ? view.byteStride : element;
-  const auto& data = model.buffers.at(std::size_t(view.buffer)).data;
-  std::vector<std::uint8_t> bytes;
-  for (std::size_t i = 0; i < accessor.count; ++i) {
-    const auto* first = data.data() + view.byteOffset + accessor.byteOffset + i * stride;
-    bytes.insert(bytes.end(), first, first + element);
-  }
-  return bytes;
-}
-
 Mesh writeAndRead(const Mesh& mesh, const std::filesystem::path& path) {
   writeMesh(mesh, path);
   return readMesh(path);
@@ -143,18 +126,8 @@ TEST_CASE("writing back keeps materials, textures, skins, animations, extras and
   CHECK(std::vector<std::uint8_t>(data.begin() + long(view.byteOffset),
                                   data.begin() + long(view.byteOffset + view.byteLength)) == tinyPng());
   // Every attribute other than POSITION and NORMAL is the very same data, in the same order.
-  for (std::size_t m = 0; m < 2; ++m) {
-    const auto& oldPrimitive = oldModel.meshes[m].primitives[0];
-    const auto& newPrimitive = newModel.meshes[m].primitives[0];
-    for (const auto& [name, accessor] : oldPrimitive.attributes) {
-      if (name == "POSITION" || name == "NORMAL") continue;
-      INFO("mesh " << m << " attribute " << name);
-      REQUIRE(newPrimitive.attributes.count(name) == 1);
-      CHECK(accessorBytes(newModel, newPrimitive.attributes.at(name)) == accessorBytes(oldModel, accessor));
-    }
-    CHECK(accessorBytes(newModel, newPrimitive.indices) == accessorBytes(oldModel, oldPrimitive.indices));
-    CHECK(newPrimitive.attributes.count("_ERROR") == 1);
-  }
+  checkKeptAttributes(oldModel, newModel);
+  for (std::size_t m = 0; m < 2; ++m) CHECK(newModel.meshes[m].primitives[0].attributes.count("_ERROR") == 1);
   // _TEMPERATURE came from the file: loaded, kept where it was, not added where it was not.
   CHECK(newModel.meshes[1].primitives[0].attributes.count("_TEMPERATURE") == 0);
   REQUIRE(again.scalars.size() == 2);

@@ -1,5 +1,7 @@
 #include "io/gltf/gltf_test_assets.h"
 
+#include <catch2/catch.hpp>
+
 #include <cmath>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -350,6 +352,38 @@ double signedVolume(const Mesh& mesh) {
     volume += glm::dot(a, glm::cross(b, c)) / 6.0;
   }
   return volume;
+}
+
+/// The raw bytes of an accessor (tightly packed), for bit-exact comparisons.
+std::vector<std::uint8_t> accessorBytes(const tinygltf::Model& model, int index) {
+  const auto& accessor = model.accessors.at(std::size_t(index));
+  const auto& view = model.bufferViews.at(std::size_t(accessor.bufferView));
+  const std::size_t element =
+      std::size_t(tinygltf::GetComponentSizeInBytes(std::uint32_t(accessor.componentType)) *
+                  tinygltf::GetNumComponentsInType(std::uint32_t(accessor.type)));
+  const std::size_t stride = view.byteStride ? view.byteStride : element;
+  const auto& data = model.buffers.at(std::size_t(view.buffer)).data;
+  std::vector<std::uint8_t> bytes;
+  for (std::size_t i = 0; i < accessor.count; ++i) {
+    const auto* first = data.data() + view.byteOffset + accessor.byteOffset + i * stride;
+    bytes.insert(bytes.end(), first, first + element);
+  }
+  return bytes;
+}
+
+void checkKeptAttributes(const tinygltf::Model& before, const tinygltf::Model& after) {
+  REQUIRE(after.meshes.size() >= before.meshes.size());
+  for (std::size_t m = 0; m < before.meshes.size(); ++m) {
+    const auto& oldPrimitive = before.meshes[m].primitives.at(0);
+    const auto& newPrimitive = after.meshes[m].primitives.at(0);
+    for (const auto& [name, accessor] : oldPrimitive.attributes) {
+      if (name == "POSITION" || name == "NORMAL") continue;
+      INFO("mesh " << m << " attribute " << name);
+      REQUIRE(newPrimitive.attributes.count(name) == 1);
+      CHECK(accessorBytes(after, newPrimitive.attributes.at(name)) == accessorBytes(before, accessor));
+    }
+    CHECK(accessorBytes(after, newPrimitive.indices) == accessorBytes(before, oldPrimitive.indices));
+  }
 }
 
 Json readDocumentJson(const std::filesystem::path& path) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "io/gltf/gltf_document.h"
 
 namespace sdm::test::gltf {
 
@@ -88,6 +89,13 @@ std::filesystem::path saveRichAsset(const std::filesystem::path& folder, const s
 
 /// Signed volume (positive when faces point outward).
 double signedVolume(const Mesh& mesh);
+
+/// The raw bytes of an accessor (tightly packed), for bit-exact comparisons.
+std::vector<std::uint8_t> accessorBytes(const tinygltf::Model& model, int index);
+
+/// Checks that each mesh's first primitive holds in `after` the very bytes it held in `before`:
+/// its indices and every attribute but POSITION and NORMAL.
+void checkKeptAttributes(const tinygltf::Model& before, const tinygltf::Model& after);
 
 /// Reads the document a path holds (the JSON of a .gltf or of a .glb's JSON chunk).
 Json readDocumentJson(const std::filesystem::path& path);
