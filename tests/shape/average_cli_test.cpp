@@ -1,6 +1,8 @@
 // sdm average end to end: the mean and the modes read back from the written files, the report's
 // coefficients rebuilding each aligned input, the template's attributes kept, and the manifest.
 #include <catch2/catch.hpp>
+
+#include <array>
 #include <glm/geometric.hpp>
 
 #include "io/mesh_io.h"
@@ -58,6 +60,33 @@ std::vector<std::vector<glm::vec3>> posedShapes(const std::vector<glm::vec3>& ba
     shapes.push_back(moved(displaced(displaced(base, d, t[i]), e, s[i]),
                            rotation({1.0, 0.5 * i, -1.0}, 30.0 * i), {0.5 * i, -1.0 * i, 2.0}));
   return shapes;
+}
+
+// sphereL2 with every vertex above z = 0.5 split into four copies at one position, each used by
+// some of its faces, as a glTF exporter splits vertices at UV seams. copyOf: copy -> sphere vertex.
+struct SeamedSphere {
+  Mesh mesh;
+  std::vector<std::uint32_t> copyOf;
+};
+SeamedSphere seamedSphere(const Mesh& sphere) {
+  SeamedSphere out{sphere, {}};
+  out.mesh.normals.clear();
+  const std::size_t n = sphere.vertexCount();
+  for (std::uint32_t v = 0; v < n; ++v) out.copyOf.push_back(v);
+  std::vector<std::array<std::uint32_t, 4>> copies(n);
+  std::vector<std::uint32_t> uses(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    copies[v].fill(v);
+    if (sphere.positions[v].z <= 0.5f) continue;
+    for (int c = 1; c < 4; ++c) {
+      copies[v][c] = std::uint32_t(out.mesh.positions.size());
+      out.mesh.positions.push_back(sphere.positions[v]);
+      out.copyOf.push_back(v);
+    }
+  }
+  for (glm::uvec3& t : out.mesh.triangles)
+    for (int k = 0; k < 3; ++k) t[k] = copies[t[k]][uses[t[k]]++ % 4];
+  return out;
 }
 
 }  // namespace
@@ -240,4 +269,51 @@ TEST_CASE("sdm average --manifest averages a batch summary's ok items", "[shape]
   REQUIRE(result.exitCode == 0);
   CHECK_THAT(result.err, Catch::Contains("1 of 3 items"));
   CHECK(maxDistance(readMesh(out).positions, displaced(sphere.positions, d, 2.0f)) < 1e-5);
+}
+
+TEST_CASE("sdm average counts a glTF's seam copies once: the same alignment, modes and mean as without them",
+          "[shape][average][cli]") {
+  const auto dir = scratchDir("average-seams");
+  const Mesh sphere = sphereL2();
+  const SeamedSphere seamed = seamedSphere(sphere);
+  REQUIRE(seamed.mesh.vertexCount() > sphere.vertexCount() + 30);
+  const std::vector<std::vector<glm::vec3>> shapes = posedShapes(sphere.positions);
+  std::vector<std::vector<glm::vec3>> seamedShapes;
+  for (const auto& shape : shapes) {
+    std::vector<glm::vec3> copy;
+    for (std::uint32_t v : seamed.copyOf) copy.push_back(shape[v]);
+    seamedShapes.push_back(std::move(copy));
+  }
+  auto average = [&](const std::string& name, const Mesh& mesh, const std::vector<std::vector<glm::vec3>>& fits) {
+    std::filesystem::create_directories(dir / name);
+    const auto out = dir / name / "mean.glb";
+    const auto reportPath = dir / name / "mean.json";
+    const CommandResult result = runSdm("average" + writeFits(dir / name, mesh, fits) + " -o " + quote(out) +
+                                        " --align similarity --modes 3 --report " + quote(reportPath));
+    INFO(result.err);
+    REQUIRE(result.exitCode == 0);
+    return std::pair(Json::parse(readFile(reportPath)), readMesh(out));
+  };
+  const auto [plainReport, plainMean] = average("plain", sphere, shapes);
+  const auto [seamReport, seamMean] = average("seamed", seamed.mesh, seamedShapes);
+  CHECK(seamReport["points"] == sphere.vertexCount());
+  CHECK(seamReport["vertices"] == seamed.mesh.vertexCount());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Json& a = plainReport["inputs"][i];
+    const Json& b = seamReport["inputs"][i];
+    INFO("input " << i);
+    CHECK(double(b["transform"]["scale"]) == Approx(double(a["transform"]["scale"])).epsilon(1e-9));
+    for (int row = 0; row < 3; ++row) {
+      CHECK(double(b["transform"]["translation"][row]) == Approx(double(a["transform"]["translation"][row])).margin(1e-9));
+      for (int column = 0; column < 3; ++column)
+        CHECK(double(b["transform"]["rotation"][row][column]) ==
+              Approx(double(a["transform"]["rotation"][row][column])).margin(1e-9));
+    }
+    for (std::size_t k = 0; k < 3; ++k)
+      CHECK(double(b["coefficients"][k]) == Approx(double(a["coefficients"][k])).margin(1e-6));
+  }
+  for (std::size_t k = 0; k < 3; ++k)
+    CHECK(double(seamReport["modes"][k]["variance_share"]) == Approx(double(plainReport["modes"][k]["variance_share"])).margin(1e-9));
+  for (std::size_t v = 0; v < seamed.copyOf.size(); ++v)
+    REQUIRE(glm::distance(seamMean.positions[v], plainMean.positions[seamed.copyOf[v]]) < 1e-6f);
 }

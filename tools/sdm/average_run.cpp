@@ -2,6 +2,7 @@
 
 #include <map>
 #include <span>
+#include <type_traits>
 
 #include "core/errors.h"
 #include "mesh/weld.h"
@@ -61,6 +62,41 @@ Mesh meanMesh(Mesh first, const ShapeAverage& average) {
   return mesh;
 }
 
+// Vertices at one position in every fit (the copies a glTF template splits at its UV seams,
+// which a fit moves together) are one point of the shape. The welding of the first fit, or none
+// when some fit moves copies apart.
+Welding seamCopies(const std::vector<std::vector<glm::vec3>>& fits) {
+  Welding welding = weldByPosition(fits.front());
+  for (const std::vector<glm::vec3>& fit : fits)
+    for (std::size_t v = 0; v < fit.size(); ++v)
+      if (fit[v] != fit[welding.firstFileVertex[welding.toWelded[v]]]) {
+        welding.toWelded.resize(fit.size());
+        welding.firstFileVertex.resize(fit.size());
+        for (std::uint32_t u = 0; u < fit.size(); ++u) welding.toWelded[u] = welding.firstFileVertex[u] = u;
+        return welding;
+      }
+  return welding;
+}
+
+// The average of one copy of each point, so that a seam does not weigh its points more in the
+// alignment and the modes, written back to every copy.
+ShapeAverage averageOfPoints(const std::vector<std::vector<glm::vec3>>& fits, const Welding& welding,
+                             const ShapeAverageOptions& options) {
+  std::vector<std::vector<glm::vec3>> points(fits.size(), std::vector<glm::vec3>(welding.weldedCount()));
+  for (std::size_t i = 0; i < fits.size(); ++i)
+    for (std::size_t w = 0; w < welding.weldedCount(); ++w) points[i][w] = fits[i][welding.firstFileVertex[w]];
+  const std::vector<std::span<const glm::vec3>> shapes(points.begin(), points.end());
+  ShapeAverage average = averageShapes(shapes, options);
+  auto toFile = [&](auto& perPoint) {
+    std::remove_reference_t<decltype(perPoint)> perVertex(welding.toWelded.size());
+    for (std::size_t v = 0; v < perVertex.size(); ++v) perVertex[v] = perPoint[welding.toWelded[v]];
+    perPoint = std::move(perVertex);
+  };
+  toFile(average.mean);
+  for (ShapeMode& mode : average.modes.modes) toFile(mode.direction);
+  return average;
+}
+
 }  // namespace
 
 void addAverageOptions(CLI::App* command, std::string& align, std::size_t& modes) {
@@ -85,9 +121,10 @@ void checkModeCount(std::size_t modes, std::size_t fits) {
 }
 
 AverageRun averageFits(AverageInputs fits, const std::string& align, std::size_t modes) {
-  std::vector<std::span<const glm::vec3>> shapes(fits.positions.begin(), fits.positions.end());
   AverageRun run;
-  run.average = averageShapes(shapes, {kAlignments.at(align), modes});
+  const Welding welding = seamCopies(fits.positions);
+  run.points = welding.weldedCount();
+  run.average = averageOfPoints(fits.positions, welding, {kAlignments.at(align), modes});
   fits.positions.clear();
   run.mean = meanMesh(std::move(fits.first), run.average);
   return run;
@@ -106,6 +143,7 @@ nlohmann::json averageReport(const nlohmann::json& output, const std::string& al
   for (std::size_t k = 0; k < modes.size(); ++k) modes[k]["name"] = modeName(k);
   return {{"output", output},
           {"vertices", mesh.vertexCount()},
+          {"points", run.points},
           {"faces", mesh.faceCount()},
           {"alignment",
            {{"kind", align},

@@ -26,6 +26,7 @@ void checkModeCount(std::size_t modes, std::size_t fits);
 struct AverageRun {
   ShapeAverage average;
   Mesh mean;  // the first fit's content on the mean's positions, the modes as morph targets
+  std::size_t points = 0;  // distinct points averaged: the vertices, a glTF's seam copies counted once
 };
 
 /// Averages fits read by readFits with the alignment `align` names, keeping `modes` modes.
