@@ -54,6 +54,13 @@ def test_gltf_round_trip_keeps_uvs_and_scalars(tmp_path):
     moved = sdm.load(tmp_path / "moved.glb")
     np.testing.assert_array_equal(moved.vertices, quad_with_uvs().vertices * 2)
     np.testing.assert_array_equal(moved.attributes["TEXCOORD_0"], quad_with_uvs().attributes["TEXCOORD_0"])
+    # Changed UVs go into the document too, and colours added to it.
+    moved.attributes["TEXCOORD_0"] = moved.attributes["TEXCOORD_0"] * 0.5
+    moved.attributes["COLOR_0"] = np.tile(np.array([[1.0, 0.5, 0.25, 1.0]], dtype=np.float32), (4, 1))
+    sdm.save(moved, tmp_path / "painted.glb")
+    painted = sdm.load(tmp_path / "painted.glb")
+    np.testing.assert_array_equal(painted.attributes["TEXCOORD_0"], quad_with_uvs().attributes["TEXCOORD_0"] * 0.5)
+    np.testing.assert_array_equal(painted.attributes["COLOR_0"], moved.attributes["COLOR_0"])
 
 
 def test_obj_round_trip(tmp_path):

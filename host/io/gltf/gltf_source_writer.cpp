@@ -113,7 +113,46 @@ bool keepsOriginalScalar(const GltfDocument& source, const GltfPrimitiveInstance
          std::memcmp(before.values.data(), values.data(), values.size_bytes()) == 0;
 }
 
-/// New POSITION / NORMAL / scalar accessors for one primitive instance, in its node's space.
+/// Whether the file's accessor `index` holds `values` (count * components floats), as the reader
+/// made them: a VEC3 colour stands for the mesh's RGBA with alpha 1.
+bool holds(const GltfDocument& source, int index, std::span<const float> values, int components, const std::string& where) {
+  const AccessorValues stored = readFloatAccessor(source.model, index, where, source.label);
+  const std::size_t count = values.size() / std::size_t(components);
+  if (stored.count != count) return false;
+  for (std::size_t v = 0; v < count; ++v)
+    for (int c = 0; c < components; ++c) {
+      const float value = values[std::size_t(components) * v + std::size_t(c)];
+      const float file = c < stored.components ? stored.values[std::size_t(stored.components) * v + std::size_t(c)] : 1.0f;
+      if (std::memcmp(&value, &file, sizeof value) != 0) return false;
+    }
+  return true;
+}
+
+/// UV and colour sets the mesh changed get new float accessors; unchanged ones keep the file's own
+/// (maybe quantized) data. A set the primitive lacked is added only when the mesh holds something
+/// there other than the reader's padding (zeros for UVs, opaque white for colours).
+template <class Vector>
+void rewriteChangedSets(const GltfDocument& source, const GltfPrimitiveInstance& instance, Json& attributes,
+                        const std::vector<std::vector<Vector>>& sets, const char* prefix, const Vector& padding,
+                        BufferBuilder& builder) {
+  constexpr int components = int(sizeof(Vector) / sizeof(float));
+  const auto& original =
+      source.model.meshes[std::size_t(instance.mesh)].primitives[std::size_t(instance.primitive)].attributes;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const std::string name = prefix + std::to_string(k);
+    const std::span<const Vector> slice(sets[k].data() + instance.firstVertex, instance.vertexCount);
+    const std::span<const float> values(&slice.front()[0], slice.size() * std::size_t(components));
+    const auto it = original.find(name);
+    const bool unchanged =
+        it == original.end()
+            ? std::all_of(slice.begin(), slice.end(), [&](const Vector& value) { return value == padding; })
+            : holds(source, it->second, values, components, "mesh " + std::to_string(instance.mesh) + " " + name);
+    if (!unchanged) attributes[name] = builder.addFloatAccessor(values, components, false);
+  }
+}
+
+/// New POSITION / NORMAL / scalar accessors for one primitive instance, in its node's space, and
+/// new UV and colour accessors where the mesh changed them.
 /// Returns whether a Draco extension had to be dropped (its compressed data holds the old shape).
 bool rewritePrimitive(const GltfDocument& source, const GltfPrimitiveInstance& instance, Json& primitive,
                       const Mesh& mesh, const std::vector<const ScalarAttribute*>& scalars,
@@ -153,6 +192,10 @@ bool rewritePrimitive(const GltfDocument& source, const GltfPrimitiveInstance& i
     const std::span<const float> values(scalar->values.data() + first, n);
     if (keepsOriginalScalar(source, instance, *scalar, values)) continue;
     attributes[scalar->name] = builder.addFloatAccessor(values, 1, false);
+  }
+  if (n > 0) {
+    rewriteChangedSets(source, instance, attributes, mesh.texcoords, "TEXCOORD_", glm::vec2(0.0f), builder);
+    rewriteChangedSets(source, instance, attributes, mesh.colors, "COLOR_", glm::vec4(1.0f), builder);
   }
 
   const auto extensions = primitive.find("extensions");

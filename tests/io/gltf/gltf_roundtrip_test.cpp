@@ -235,3 +235,26 @@ TEST_CASE("CGAL meshes round-trip through .glb and .gltf", "[slow]") {
   CHECK(gltf.positions == off.positions);
   CHECK(gltf.triangles == off.triangles);
 }
+
+TEST_CASE("changed UVs and colours are written back, and colours added where the file had none", "[io][gltf]") {
+  const auto dir = sdm::test::scratchDir("gltf-roundtrip-uvs");
+  Mesh mesh = readMesh(save(octahedronAsset(), dir, "painted", Packaging::Glb));
+  REQUIRE(mesh.texcoords.size() == 1);
+  REQUIRE(mesh.colors.size() == 1);
+  for (glm::vec2& uv : mesh.texcoords[0]) uv = glm::vec2(1.0f) - uv;
+  mesh.colors[0][2] = glm::vec4(0.25f, 0.5f, 0.75f, 0.5f);
+  const Mesh painted = writeAndRead(mesh, dir / "painted-out.glb");
+  CHECK(painted.texcoords == mesh.texcoords);
+  CHECK(painted.colors == mesh.colors);
+
+  OctahedronOptions plain;
+  plain.colors = false;
+  Mesh bare = readMesh(save(octahedronAsset(plain), dir, "bare", Packaging::Glb));
+  REQUIRE(bare.colors.empty());
+  bare.colors.push_back(std::vector<glm::vec4>(bare.vertexCount(), glm::vec4(0.0f, 1.0f, 0.0f, 1.0f)));
+  const Mesh coloured = writeAndRead(bare, dir / "bare-out.glb");
+  CHECK(coloured.colors == bare.colors);
+  // Unchanged, nothing is added: the file had no colours, and still has none.
+  const Mesh unchanged = writeAndRead(readMesh(dir / "bare.glb"), dir / "bare-again.glb");
+  CHECK(unchanged.colors.empty());
+}

@@ -81,6 +81,11 @@ void buildCorpus(Corpus& corpus) {
   Mesh again = readMesh(dir / "rich-known-once.glb");
   for (auto& p : again.positions) p *= 1.01f;
   corpus.writeBoth(again, "rich-known-twice");
+  // Changed UVs and colours written back into the source document.
+  Mesh painted = readMesh(save(octahedronAsset(), dir, "painted", Packaging::Glb));
+  for (auto& uv : painted.texcoords.at(0)) uv *= 0.5f;
+  painted.colors.at(0)[0] = glm::vec4(0.5f);
+  corpus.writeBoth(painted, "painted");
 
   // Meshes made in memory, and real ones from the CGAL data set.
   corpus.writeBoth(makeGridSphere(8, 12), "grid-small");
