@@ -21,7 +21,7 @@ if(SDM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Python bindings (python/, `import sdm`): on by default when Python 3 with its headers and NumPy,
+# Python bindings (tools/python/, `import sdm`): on by default when Python 3 with its headers and NumPy,
 # and pybind11, are there. The module is a shared object made of the same static libraries as the
 # CLI, so every object is built position-independent when it is on.
 find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
@@ -70,9 +70,6 @@ add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(host)
 add_subdirectory(tools)
-if(SDM_PYTHON)
-  add_subdirectory(python)
-endif()
 if(SDM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

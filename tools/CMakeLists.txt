@@ -6,3 +6,6 @@ sdm_set_warnings(sdm)
 # The binary lands at build/sdm so that README commands stay short.
 set_target_properties(sdm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_subdirectory(bench-backends)
+if(SDM_PYTHON)
+  add_subdirectory(python)
+endif()

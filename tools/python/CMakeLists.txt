@@ -1,4 +1,4 @@
-# python/: the `sdm` Python module (pybind11), built from the same libraries as the CLI. It lands in
+# tools/python/: the `sdm` Python module (pybind11), built from the same libraries as the CLI. It lands in
 # build/python, so that PYTHONPATH=build/python finds it, and installs into Python's platlib.
 file(GLOB SDM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The fit, batch and average options and runs and the JSON progress events are the CLI's own
