@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <optional>
 #include <string_view>
 
 namespace sdm::gltf {
@@ -96,34 +97,29 @@ std::vector<long> keepUsed(Json& document, const char* list, const std::vector<s
 
 }  // namespace
 
-std::vector<std::uint8_t> pruneUnusedData(Json& document, std::span<const std::uint8_t> bytes) {
-  std::vector<std::uint8_t> same(bytes.begin(), bytes.end());
+std::vector<std::uint8_t> pruneUnusedData(Json& document, std::vector<std::uint8_t> bytes) {
   const auto accessors = document.find("accessors");
   const auto views = document.find("bufferViews");
   if (!onlySafeExtensions(document) || accessors == document.end() || !accessors->is_array() || views == document.end() ||
       !views->is_array())
-    return same;
-
-  std::vector<std::uint8_t> usedAccessor(accessors->size(), 0);
-  bool valid = true;
-  forEachAccessorReference(document, [&](Json& value) {
-    const auto index = value.get<long long>();
-    if (index < 0 || std::size_t(index) >= usedAccessor.size()) valid = false;
-    else usedAccessor[std::size_t(index)] = 1;
-  });
-  if (!valid) return same;
-  // Only the kept accessors' views count: mark after dropping the others' references.
-  const std::vector<long> accessorRemap = keepUsed(document, "accessors", usedAccessor);
+    return bytes;
+  // Which entries the references name; nothing when one names none (a document the reader
+  // accepted has no such reference, and one that has it is left as it is).
+  auto used = [&](std::size_t size, void (*forEach)(Json&, const std::function<void(Json&)>&)) {
+    std::optional<std::vector<std::uint8_t>> marks(std::in_place, size, 0);
+    forEach(document, [&](Json& value) {
+      const auto index = value.get<long long>();
+      if (!marks || index < 0 || std::size_t(index) >= size) marks.reset();
+      else (*marks)[std::size_t(index)] = 1;
+    });
+    return marks;
+  };
+  const std::optional<std::vector<std::uint8_t>> usedAccessor = used(accessors->size(), forEachAccessorReference);
+  if (!usedAccessor || !used(views->size(), forEachViewReference)) return bytes;
+  const std::vector<long> accessorRemap = keepUsed(document, "accessors", *usedAccessor);
   forEachAccessorReference(document, [&](Json& value) { value = accessorRemap[std::size_t(value.get<long long>())]; });
-
-  std::vector<std::uint8_t> usedView(views->size(), 0);
-  forEachViewReference(document, [&](Json& value) {
-    const auto index = value.get<long long>();
-    if (index < 0 || std::size_t(index) >= usedView.size()) valid = false;
-    else usedView[std::size_t(index)] = 1;
-  });
-  if (!valid) return same;  // not reached for a document the reader accepted; left as it is
-  const std::vector<long> viewRemap = keepUsed(document, "bufferViews", usedView);
+  // Only the kept accessors' views count, so they are marked after the others are dropped.
+  const std::vector<long> viewRemap = keepUsed(document, "bufferViews", *used(views->size(), forEachViewReference));
   forEachViewReference(document, [&](Json& value) { value = viewRemap[std::size_t(value.get<long long>())]; });
 
   // The kept views' bytes, in their order, each at a 4-byte boundary (as BufferBuilder::append).

@@ -4,7 +4,6 @@
 // file of the same size rather than one that carries every earlier shape.
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <span>
 #include <vector>
 
 namespace sdm::gltf {
@@ -13,6 +12,6 @@ namespace sdm::gltf {
 /// the references, and returns `bytes` (its one buffer) with only the kept bufferViews' bytes,
 /// each at a 4-byte boundary. A document that uses an extension not known to leave accessors and
 /// bufferViews alone (one may refer to them in ways this does not read) is returned as it is.
-std::vector<std::uint8_t> pruneUnusedData(nlohmann::ordered_json& document, std::span<const std::uint8_t> bytes);
+std::vector<std::uint8_t> pruneUnusedData(nlohmann::ordered_json& document, std::vector<std::uint8_t> bytes);
 
 }  // namespace sdm::gltf

@@ -261,7 +261,7 @@ GltfOutput writeFromSource(const GltfDocument& source, const Mesh& mesh) {
     droppedDraco |= rewritePrimitive(source, instance, primitive, mesh, scalars, builder);
   }
   if (droppedDraco && !anyPrimitiveUses(out, kDraco)) removeFromList(out, "extensionsUsed", kDraco);
-  output.buffer = pruneUnusedData(out, builder.bytes());
+  output.buffer = pruneUnusedData(out, std::move(builder.bytes()));
   return output;
 }
 
