@@ -1,5 +1,6 @@
 #include "geometry/embree_device.h"
 
+#include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 
@@ -17,7 +18,9 @@ void recordError(void*, RTCError code, const char* message) {
 }  // namespace
 
 EmbreeDevice::EmbreeDevice() {
-  device_ = rtcNewDevice(nullptr);
+  // SDM_EMBREE_CONFIG is Embree's own configuration string ("max_isa=sse2", "verbose=1"): the
+  // tests run fits with narrower instruction sets than the machine's through it.
+  device_ = rtcNewDevice(std::getenv("SDM_EMBREE_CONFIG"));
   if (!device_) throw std::runtime_error("cannot create an Embree device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   rtcSetDeviceErrorFunction(device_, recordError, nullptr);
 }

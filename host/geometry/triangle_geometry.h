@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <optional>
 
 namespace sdm {
 
@@ -73,6 +74,30 @@ inline bool isDegenerateTriangle(const glm::dvec3& a, const glm::dvec3& b, const
   const double twiceArea = glm::length(glm::cross(b - a, c - a));
   const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
   return !(twiceArea > 1e-6 * longest * longest);
+}
+
+struct RayTriangleHit {
+  double t = 0.0;        // along the ray, in units of its direction
+  double u = 0.0, v = 0.0;  // weights of b and c (a's is 1 - u - v)
+};
+
+/// Where the ray o + t d meets triangle abc, edges included (Moller & Trumbore 1997, in double,
+/// any t): nothing for a miss or a ray parallel to the triangle's plane. Every machine computes
+/// the same bits, which Embree's hits (one code path per instruction set) do not.
+inline std::optional<RayTriangleHit> rayTriangleHit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a,
+                                                    const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 e1 = b - a, e2 = c - a;
+  const glm::dvec3 p = glm::cross(d, e2);
+  const double det = glm::dot(e1, p);
+  if (!(det != 0.0)) return std::nullopt;
+  const double inverse = 1.0 / det;
+  const glm::dvec3 s = o - a;
+  const double u = glm::dot(s, p) * inverse;
+  if (!(u >= 0.0 && u <= 1.0)) return std::nullopt;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double v = glm::dot(d, q) * inverse;
+  if (!(v >= 0.0 && u + v <= 1.0)) return std::nullopt;
+  return RayTriangleHit{glm::dot(e2, q) * inverse, u, v};
 }
 
 }  // namespace sdm

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "geometry/embree_device.h"
 #include "geometry/triangle_geometry.h"
@@ -33,8 +34,17 @@ struct PointQueryState {
   const TriangleScene* scene;
   glm::vec3 query;
   PlaneTest planes;
+  float maxDistance;  // only faces closer than this count
   SurfaceHit best;
 };
+
+// Whether `hit` on `face` wins over the best so far: the smaller distance, and on a tie (a point
+// shared by faces) the lower face index, so that the answer does not depend on the order in
+// which Embree's hierarchy (different for each instruction set) hands the faces over.
+bool beats(const SurfaceHit& hit, std::uint32_t face, const SurfaceHit& best) {
+  if (!best.valid) return true;
+  return hit.distance < best.distance || (hit.distance == best.distance && face < best.face);
+}
 
 template <typename Score>
 bool visitFace(RTCPointQueryFunctionArguments* args, PointQueryState* state, Score score) {
@@ -44,11 +54,13 @@ bool visitFace(RTCPointQueryFunctionArguments* args, PointQueryState* state, Sco
   const auto p = state->scene->positions();
   SurfaceHit hit;
   if (!score(state->query, p[t.x], p[t.y], p[t.z], hit)) return false;
-  if (hit.distance >= args->query->radius) return false;
+  if (!(hit.distance < state->maxDistance) || !beats(hit, face, state->best)) return false;
   hit.face = face;
   hit.valid = true;
   state->best = hit;
-  args->query->radius = hit.distance;  // shrink the search ball: only closer faces are visited next
+  // Shrink the search ball to the faces as close, give or take Embree's rounding of its box
+  // test, so that a face tied with this one is still visited.
+  args->query->radius = std::min(state->maxDistance, TriangleScene::radiusReaching(hit.distance) + state->planes.slack);
   return true;
 }
 
@@ -182,7 +194,7 @@ SurfaceHit TriangleScene::closestPoint(const glm::vec3& query, float maxDistance
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  PointQueryState state{this, query, PlaneTest(planes_.data(), extent_, query), {}};
+  PointQueryState state{this, query, PlaneTest(planes_.data(), extent_, query), maxDistance, {}};
   rtcPointQuery(scene_, &pointQuery, &context, closestPointCallback, &state);
   return state.best;
 }
@@ -200,7 +212,7 @@ SurfaceHit TriangleScene::closestUnlessCloserThan(const glm::vec3& query, float 
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  UnlessState state{{this, query, PlaneTest(planes_.data(), extent_, query), {}}, near};
+  UnlessState state{{this, query, PlaneTest(planes_.data(), extent_, query), maxDistance, {}}, near};
   rtcPointQuery(scene_, &pointQuery, &context, closestUnlessCallback, &state);
   return state.closest.best;
 }
@@ -209,7 +221,7 @@ SurfaceHit TriangleScene::nearestFootInside(const glm::vec3& query, float maxDis
   RTCPointQuery pointQuery{query.x, query.y, query.z, 0.0f, maxDistance};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  PointQueryState state{this, query, PlaneTest(planes_.data(), extent_, query), {}};
+  PointQueryState state{this, query, PlaneTest(planes_.data(), extent_, query), maxDistance, {}};
   rtcPointQuery(scene_, &pointQuery, &context, footInsideCallback, &state);
   return state.best;
 }
@@ -230,13 +242,36 @@ RayHit TriangleScene::intersect(const glm::vec3& origin, const glm::vec3& direct
   rayHit.ray.flags = 0;
   rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rayHit);
-  RayHit hit;
-  if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  hit.valid = true;
-  hit.face = rayHit.hit.primID;
-  hit.t = rayHit.ray.tfar;
-  hit.bary = {1.0f - rayHit.hit.u - rayHit.hit.v, rayHit.hit.u, rayHit.hit.v};
-  return hit;
+  if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+  // Embree's hit, its distance and its barycentrics round differently on each instruction set
+  // (fused multiply-adds or not), and at a shared edge it may report either face. The answer is
+  // the first of the faces about its hit point by the exact-order test below, ties to the lower
+  // index, so that every machine gets the same bits.
+  const glm::dvec3 o(origin), d(direction);
+  const glm::vec3 at = origin + rayHit.ray.tfar * direction;
+  const float reach = tuning::kPlaneTestSlack * (extent_ + std::max({std::fabs(at.x), std::fabs(at.y), std::fabs(at.z)}));
+  RayHit best;
+  auto consider = [&](std::uint32_t face) {
+    const glm::uvec3 t = triangles_[face];
+    const auto p = positions();
+    const std::optional<RayTriangleHit> hit = rayTriangleHit(o, d, glm::dvec3(p[t.x]), glm::dvec3(p[t.y]), glm::dvec3(p[t.z]));
+    if (!hit || !(hit->t > double(tNear)) || !(hit->t < double(tFar))) return;
+    const float tf = float(hit->t);
+    if (best.valid && (tf > best.t || (tf == best.t && face > best.face))) return;
+    best.valid = true;
+    best.face = face;
+    best.t = tf;
+    best.bary = glm::vec3(1.0 - hit->u - hit->v, hit->u, hit->v);
+  };
+  consider(rayHit.hit.primID);
+  forEachFaceNear(at, reach, consider);
+  if (!best.valid) {  // Embree's hit lies outside the face by the exact test (a graze): keep it
+    best.valid = true;
+    best.face = rayHit.hit.primID;
+    best.t = rayHit.ray.tfar;
+    best.bary = {1.0f - rayHit.hit.u - rayHit.hit.v, rayHit.hit.u, rayHit.hit.v};
+  }
+  return best;
 }
 
 void TriangleScene::forEachFaceNear(const glm::vec3& centre, float radius, const std::function<void(std::uint32_t)>& visit) const {

@@ -1,7 +1,9 @@
 #pragma once
 // An Embree scene over one triangle mesh, built once and queried many times from any thread:
 // closest points, the paper's "perpendicular foot inside the face" correspondence, rays, and
-// faces near a point. Positions can be updated in place (refit) when the mesh moves.
+// faces near a point. Positions can be updated in place (refit) when the mesh moves. The answers
+// do not depend on the order in which Embree's hierarchy (built per instruction set) visits the
+// faces: ties go to the lowest face index, and rays are decided by a double-precision test.
 #include <embree3/rtcore.h>
 
 #include <glm/vec4.hpp>
@@ -30,7 +32,8 @@ class TriangleScene {
     return distance * tuning::kSearchBallSlack + std::numeric_limits<float>::min();
   }
 
-  /// Closest point on the mesh within maxDistance (invalid hit if none).
+  /// Closest point on the mesh within maxDistance (invalid hit if none); of faces equally close,
+  /// the lowest index.
   SurfaceHit closestPoint(const glm::vec3& query,
                           float maxDistance = std::numeric_limits<float>::infinity()) const;
 
@@ -47,7 +50,9 @@ class TriangleScene {
   /// the smallest distance (eq. 3's corresponding face), within maxDistance.
   SurfaceHit nearestFootInside(const glm::vec3& query, float maxDistance) const;
 
-  /// First hit of the ray origin + t * direction (direction need not be unit) with t in (tNear, tFar).
+  /// First hit of the ray origin + t * direction (direction need not be unit) with t in (tNear, tFar):
+  /// of the faces about Embree's hit, the first by rayTriangleHit (edges included), ties to the
+  /// lowest index, with that test's t and barycentrics.
   RayHit intersect(const glm::vec3& origin, const glm::vec3& direction, float tNear, float tFar) const;
 
   /// Calls visit(face) for every face whose bounding box may touch the ball (centre, radius).

@@ -1,7 +1,9 @@
-// TriangleScene's early-stopping query against its closest-point query: "some face closer than r"
-// must say the same as "the closest face within r exists", also for radii at a point's exact distance.
+// TriangleScene's queries: the early-stopping ones against the closest-point query ("some face
+// closer than r" must say the same as "the closest face within r exists", also for radii at a
+// point's exact distance), and answers that do not depend on the order Embree visits faces in.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -112,4 +114,100 @@ TEST_CASE("closestPoint finds the distance that measuring every face finds, sliv
     CHECK(scene.anyCloserThan(p, TriangleScene::radiusReaching(expected)));
   }
   CHECK(onPlanes == 2000);
+}
+
+namespace {
+
+// A unit grid of n x n squares in the plane z = 0, each split along a diagonal, with its faces in
+// the order `order` (a permutation), so that the same ties meet Embree's hierarchy in different
+// orders.
+struct Grid {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+};
+
+Grid shuffledGrid(int n, std::mt19937& random) {
+  Grid grid;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) grid.positions.emplace_back(float(i), float(j), 0.0f);
+  const auto at = [n](int i, int j) { return std::uint32_t(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      grid.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      grid.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  std::shuffle(grid.triangles.begin(), grid.triangles.end(), random);
+  return grid;
+}
+
+// The lowest index of the faces that hold vertex v.
+std::uint32_t lowestFaceAround(const Grid& grid, std::uint32_t v) {
+  for (std::uint32_t f = 0; f < grid.triangles.size(); ++f) {
+    const glm::uvec3 t = grid.triangles[f];
+    if (t.x == v || t.y == v || t.z == v) return f;
+  }
+  return ~0u;
+}
+
+}  // namespace
+
+// A point above a grid vertex is equally far from every face around that vertex, and a ray through
+// the vertex hits them all at the same t. Which face Embree hands over first depends on its
+// hierarchy, and so on the instruction set it runs with; the answer must not.
+TEST_CASE("closest points and ray hits shared by several faces go to the lowest face index", "[geometry][scene]") {
+  std::mt19937 random(3);
+  constexpr int kSquares = 12;
+  int queries = 0;
+  for (int shuffle = 0; shuffle < 8; ++shuffle) {
+    const Grid grid = shuffledGrid(kSquares, random);
+    const TriangleScene scene(grid.positions, grid.triangles);
+    for (int j = 1; j < kSquares; ++j)
+      for (int i = 1; i < kSquares; ++i) {
+        const auto v = std::uint32_t(j * (kSquares + 1) + i);
+        const std::uint32_t expected = lowestFaceAround(grid, v);
+        const glm::vec3 above(float(i), float(j), 0.75f);
+        const SurfaceHit closest = scene.closestPoint(above);
+        REQUIRE(closest.valid);
+        CHECK(closest.distance == 0.75f);
+        CHECK(closest.face == expected);
+        CHECK(scene.nearestFootInside(above, 2.0f).face == expected);
+        const RayHit hit = scene.intersect(above, glm::vec3(0.0f, 0.0f, -2.0f), 0.0f, 1.0f);
+        REQUIRE(hit.valid);
+        CHECK(hit.t == 0.375f);
+        CHECK(hit.face == expected);
+        ++queries;
+      }
+  }
+  CHECK(queries == 8 * 11 * 11);
+}
+
+// Away from ties, a ray's hit is the exact-order test's on Embree's face: the same bits on every
+// machine, where Embree's own distance and barycentrics round by its instruction set.
+TEST_CASE("a ray's hit carries the double-precision test's distance and barycentrics", "[geometry][scene]") {
+  const Mesh torus = test::torus(16, 24);
+  const TriangleScene scene(torus.positions, torus.triangles);
+  std::mt19937 random(13);
+  std::uniform_real_distribution<float> where(-2.0f, 2.0f);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::vec3 origin(where(random), where(random), 2.0f);
+    const glm::vec3 direction(0.3f * where(random), 0.3f * where(random), -1.0f);
+    const RayHit hit = scene.intersect(origin, direction, 0.0f, 10.0f);
+    if (!hit.valid) continue;
+    ++hits;
+    const glm::uvec3 t = torus.triangles[hit.face];
+    const auto exact = rayTriangleHit(glm::dvec3(origin), glm::dvec3(direction), glm::dvec3(torus.positions[t.x]),
+                                      glm::dvec3(torus.positions[t.y]), glm::dvec3(torus.positions[t.z]));
+    REQUIRE(exact.has_value());
+    CHECK(hit.t == float(exact->t));
+    CHECK(hit.bary.y == float(exact->u));
+    CHECK(hit.bary.z == float(exact->v));
+    // No face is hit before it, by the same test.
+    for (const glm::uvec3& s : torus.triangles) {
+      const auto other = rayTriangleHit(glm::dvec3(origin), glm::dvec3(direction), glm::dvec3(torus.positions[s.x]),
+                                        glm::dvec3(torus.positions[s.y]), glm::dvec3(torus.positions[s.z]));
+      if (other && other->t > 0.0) CHECK(float(other->t) >= hit.t);
+    }
+  }
+  CHECK(hits > 300);
 }
