@@ -3,12 +3,15 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
 #include "core/errors.h"
+#include "geometry/self_intersection.h"
 #include "io/mesh_io.h"
 #include "mesh/mesh_report.h"
+#include "mesh/weld.h"
 #include "target/target_role.h"
 
 namespace sdm::cli {
@@ -19,6 +22,15 @@ struct InfoOptions {
   bool json = false;
   std::string role = "any";  // which role decides the exit code: any, template or target
 };
+
+// Pairs of faces that meet without sharing a vertex, on the position-welded mesh (as `sdm eval`
+// counts them): where a surface crosses itself, a fit that lies on it crosses too. Nothing for a
+// point cloud or a mesh with non-finite coordinates.
+std::optional<std::size_t> selfCrossingPairs(const Mesh& mesh, const MeshReport& r) {
+  if (r.faces == 0 || r.nonFiniteCoordinates > 0) return std::nullopt;
+  const WeldedMesh welded = weld(mesh);
+  return findSelfIntersections(TriangleScene(welded.positions, welded.triangles)).size();
+}
 
 std::string templateVerdict(const MeshReport& r) {
   return r.fittable() ? "yes" : "no: " + r.problems.front().what + " (" + r.problems.front().where + ")";
@@ -43,7 +55,8 @@ std::string vec(const glm::vec3& v) {
   return out.str();
 }
 
-void printText(const MeshReport& r, const TargetRole& target, const InfoOptions& options, MeshFormat format) {
+void printText(const MeshReport& r, std::optional<std::size_t> crossings, const TargetRole& target,
+               const InfoOptions& options, MeshFormat format) {
   auto row = [](const char* key, const std::string& value) { std::printf("%-16s %s\n", key, value.c_str()); };
   row("file", options.file + " (" + formatName(format) + ")");
   row("vertices", std::to_string(r.vertices) + " (" + std::to_string(r.distinctPositions) + " distinct positions, " +
@@ -67,11 +80,16 @@ void printText(const MeshReport& r, const TargetRole& target, const InfoOptions&
   row("degenerate", std::to_string(r.degenerateFaces) + " faces");
   row("non-finite", std::to_string(r.nonFiniteCoordinates) + " vertices");
   row("unreferenced", std::to_string(r.unreferencedVertices) + " vertices");
+  if (crossings)
+    row("self-crossing", *crossings == 0   ? std::string("none")
+                         : *crossings == 1 ? std::string("1 face pair meets (a fit that lies on it crosses there too)")
+                                           : std::to_string(*crossings) + " face pairs meet (a fit that lies on it crosses there too)");
   row("as template", templateVerdict(r));
   row("as target", target.summary());
 }
 
-void printJson(const MeshReport& r, const TargetRole& target, const InfoOptions& options, MeshFormat format) {
+void printJson(const MeshReport& r, std::optional<std::size_t> crossings, const TargetRole& target,
+               const InfoOptions& options, MeshFormat format) {
   nlohmann::json j;
   j["file"] = options.file;
   j["format"] = formatName(format);
@@ -94,6 +112,7 @@ void printJson(const MeshReport& r, const TargetRole& target, const InfoOptions&
   j["degenerate_faces"] = r.degenerateFaces;
   j["non_finite_vertices"] = r.nonFiniteCoordinates;
   j["unreferenced_vertices"] = r.unreferencedVertices;
+  j["self_intersecting_pairs"] = crossings ? nlohmann::json(*crossings) : nlohmann::json(nullptr);
   j["fittable"] = r.fittable();  // as a template
   j["problems"] = nlohmann::json::array();
   for (const MeshProblem& p : r.problems) j["problems"].push_back({{"what", p.what}, {"where", p.where}});
@@ -120,8 +139,9 @@ void addInfoCommand(CLI::App& app) {
     const Mesh mesh = readMesh(options->file);
     const MeshReport report = inspectMesh(mesh);
     const TargetRole target = assessTarget(mesh, report);
-    if (options->json) printJson(report, target, *options, format);
-    else printText(report, target, *options, format);
+    const std::optional<std::size_t> crossings = selfCrossingPairs(mesh, report);
+    if (options->json) printJson(report, crossings, target, *options, format);
+    else printText(report, crossings, target, *options, format);
     const std::string templateLine = firstProblemLine(report, options->file);
     const std::string targetLine = target.usable ? "" : options->file + ": " + target.problem + " (nothing to fit)";
     if (options->role == "template" && !report.fittable()) throw InputError(templateLine);
