@@ -220,6 +220,7 @@ void StarMover::gatherAround(std::uint32_t v, std::span<const glm::vec3> places,
 std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
                                      const Neighbourhood* near) const {
   const dvec3 da(a), db(b), dc(c);
+  const dvec3 normal = triangleNormalOf(da, db, dc);
   const dvec3 low = glm::min(da, glm::min(db, dc)), high = glm::max(da, glm::max(db, dc));
   std::size_t count = 0;
   const OutwardBox box = OutwardBox::around(low, high);
@@ -233,7 +234,7 @@ std::size_t StarMover::intersections(const glm::uvec3& t, const glm::vec3& a, co
     // Boxes apart (strictly: closed triangles that touch intersect): no test needed.
     const dvec3 otherLow = glm::min(d, glm::min(e, f)), otherHigh = glm::max(d, glm::max(e, f));
     if (glm::any(glm::lessThan(high, otherLow)) || glm::any(glm::lessThan(otherHigh, low))) return false;
-    return trianglesIntersect(da, db, dc, d, e, f);
+    return trianglesIntersect(da, db, dc, normal, d, e, f);
   };
   if (near) {
     // Gathered once for the star: each face there once, its box beside it.

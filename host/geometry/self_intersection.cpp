@@ -62,9 +62,10 @@ std::vector<FacePair> intersectionsOf(const TriangleScene& scene, std::span<cons
       // A face may sit in more than one leaf of the hierarchy (spatial splits): test it once.
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      const glm::dvec3 da(a), db(b), dc(c), normal = triangleNormalOf(da, db, dc);
       for (std::uint32_t g : candidates) {
         const glm::uvec3 s = triangles[g];
-        if (trianglesIntersect(glm::dvec3(a), glm::dvec3(b), glm::dvec3(c), glm::dvec3(positions[s.x]),
+        if (trianglesIntersect(da, db, dc, normal, glm::dvec3(positions[s.x]),
                                glm::dvec3(positions[s.y]), glm::dvec3(positions[s.z])))
           pairs.emplace_back(std::min(f, g), std::max(f, g));
       }

@@ -91,18 +91,24 @@ bool segmentMeetsTriangle(const glm::dvec3& p, const glm::dvec3& q, int sp, int 
 
 bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
                         const glm::dvec3& e, const glm::dvec3& f) {
+  return trianglesIntersect(a, b, c, triangleNormalOf(a, b, c), d, e, f);
+}
+
+bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& n1,
+                        const glm::dvec3& d, const glm::dvec3& e, const glm::dvec3& f) {
   const Triangle t1{a, b, c}, t2{d, e, f};
-  const glm::dvec3 n1 = glm::cross(b - a, c - a), n2 = glm::cross(e - d, f - d);
-  if (n1 == glm::dvec3(0.0) || n2 == glm::dvec3(0.0)) return false;
+  if (n1 == glm::dvec3(0.0)) return false;
 
   // Sides of each triangle's corners relative to the other's plane: all strictly on one side
-  // means apart (the test that rejects almost every candidate pair). orient3d(d, e, f, p) is
-  // dot(n2, p - d), with n2 computed once.
+  // means apart (the test that rejects almost every candidate pair). orient3d(a, b, c, p) is
+  // dot(n1, p - a). The second triangle's corners go first: that needs no second normal.
   std::array<int, 3> s1{}, s2{};
-  for (int k = 0; k < 3; ++k) s1[k] = sign(glm::dot(n2, t1[k] - d));
-  if (s1[0] == s1[1] && s1[1] == s1[2] && s1[0] != 0) return false;
   for (int k = 0; k < 3; ++k) s2[k] = sign(glm::dot(n1, t2[k] - a));
   if (s2[0] == s2[1] && s2[1] == s2[2] && s2[0] != 0) return false;
+  const glm::dvec3 n2 = triangleNormalOf(d, e, f);
+  if (n2 == glm::dvec3(0.0)) return false;
+  for (int k = 0; k < 3; ++k) s1[k] = sign(glm::dot(n2, t1[k] - d));
+  if (s1[0] == s1[1] && s1[1] == s1[2] && s1[0] != 0) return false;
 
   const bool coplanar = (s1[0] == 0 && s1[1] == 0 && s1[2] == 0) || (s2[0] == 0 && s2[1] == 0 && s2[2] == 0);
   if (coplanar) {

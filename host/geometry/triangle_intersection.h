@@ -14,6 +14,16 @@ namespace sdm {
 bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
                         const glm::dvec3& e, const glm::dvec3& f);
 
+/// (b - a) x (c - a): the normal trianglesIntersect measures abc's side by.
+inline glm::dvec3 triangleNormalOf(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return glm::cross(b - a, c - a);
+}
+
+/// The same, with abc's normal n1 = triangleNormalOf(a, b, c) computed once by a caller that
+/// tests one triangle against many.
+bool trianglesIntersect(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& n1,
+                        const glm::dvec3& d, const glm::dvec3& e, const glm::dvec3& f);
+
 /// Sign of the volume of tetrahedron abcd: > 0 when d lies on the side of plane abc that
 /// (b - a) x (c - a) points to.
 /// Inline: the intersection test evaluates it up to 18 times per pair, and the flip repair tests
