@@ -15,7 +15,10 @@ endif()
 option(SDM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SDM_BUILD_TESTS "Build the test suite" ON)
 
-include(cmake/SdmWarnings.cmake)
+# Warnings on and treated as a contract: the project's own code builds clean with these.
+function(sdm_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual)
+endfunction()
 if(SDM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
