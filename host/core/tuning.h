@@ -157,6 +157,10 @@ inline constexpr float kSearchBallSlack = 1.001f;
 /// closest-point search's radius before the face is passed over unmeasured: 80 times float
 /// rounding, so that a face the full measure finds inside is never passed over.
 inline constexpr float kPlaneTestSlack = 1e-5f;
+/// Share (dimensionless) of the coordinates' magnitude within which the faces about Embree's ray
+/// hit are tested again in double: 80 times float rounding, so that every face the ray meets as
+/// near as Embree's (at a shared edge or vertex, or a crossing) is among them.
+inline constexpr float kRayHitRetestShare = 1e-5f;
 /// At least this many moved faces (count) between rebuilds, for small meshes.
 inline constexpr std::size_t kCrossingGridMinMovedFaces = 32;
 /// Cells (count) a face's box may meet before the crossing grid keeps it in the list every query

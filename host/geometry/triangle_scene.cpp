@@ -249,7 +249,7 @@ RayHit TriangleScene::intersect(const glm::vec3& origin, const glm::vec3& direct
   // index, so that every machine gets the same bits.
   const glm::dvec3 o(origin), d(direction);
   const glm::vec3 at = origin + rayHit.ray.tfar * direction;
-  const float reach = tuning::kPlaneTestSlack * (extent_ + std::max({std::fabs(at.x), std::fabs(at.y), std::fabs(at.z)}));
+  const float reach = tuning::kRayHitRetestShare * (extent_ + std::max({std::fabs(at.x), std::fabs(at.y), std::fabs(at.z)}));
   RayHit best;
   auto consider = [&](std::uint32_t face) {
     const glm::uvec3 t = triangles_[face];
