@@ -61,9 +61,10 @@ inline constexpr float kPrimitiveScale = 0.6f;
 /// Wanted edge length (multiples of the local feature size): a tube of radius r gets about 4
 /// edges around (2 pi r / 1.5 r), enough for sphere:L4 -> cow's tail and legs.
 inline constexpr double kFeatureEdgeRatio = 1.5;
-/// The most a region may be denser than uniform (ratio): 64 = edges 8 times shorter, what the
-/// cow's tail needs; more takes vertices from everywhere else.
-inline constexpr double kFeatureMaxDensity = 64.0;
+/// The most a region may be denser than uniform (ratio): 128 = edges 11 times shorter, so that
+/// sphere:L4 puts enough vertices along the cow's thin tail for no face to span it; 256 takes
+/// so many from everywhere else that more fits need a retry.
+inline constexpr double kFeatureMaxDensity = 128.0;
 
 // ---- Sphere embedding (param/) ----
 

@@ -80,10 +80,9 @@ TEST_CASE("feature density puts more vertices on the cow's thin parts than unifo
     }
     return count;
   };
-  // Measured on this project's machine: 24 -> 26 vertices where the density is at least 32 (the
-  // tail and the horns' tips), 101 -> 104 at 4; earlier builds of the same code gave 17 -> 27 and
-  // 109 -> 120 (the fit is sensitive to the last bits of the C library's maths). The finish's
-  // relaxation moves vertices only locally, so the gain is on the thinnest parts.
+  // Measured on this project's machine: 32 -> 46 vertices where the density is at least 32 (the
+  // tail and the horns' tips), 99 -> 114 at 4. The finish's relaxation moves vertices only
+  // locally, so the gain is on the thinnest parts.
   INFO("uniform " << onThinParts(a, 32.0) << ", feature " << onThinParts(b, 32.0) << " at 32; " << onThinParts(a, 4.0)
                   << " and " << onThinParts(b, 4.0) << " at 4");
   CHECK(onThinParts(b, 32.0) > onThinParts(a, 32.0));

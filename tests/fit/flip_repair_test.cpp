@@ -137,13 +137,13 @@ TEST_CASE("a finish that leaves bad faces is tried again from a tilted turn, and
 }
 
 TEST_CASE("refinement passes that mend nothing do not end the refinement: every pass runs while faces are left bad", "[fit][repair]") {
-  // Onto a target that passes through itself (a wide cap pushed through, which leaves a few bad
+  // Onto a target that passes through itself (a wide cap pushed through, which leaves some bad
   // faces, fewer than the long passes allow), faces stay bad whatever a pass does, so no pass
   // empties the list and every one of them must run, those with long sweeps included.
   FitOptions options;
   options.seed = 1;
   options.finishRetries = 0;
-  const test::FitRun run = test::runFitJob("sphere:L2", piercedSphere(0.4f, 1.9f), options);
+  const test::FitRun run = test::runFitJob("sphere:L2", piercedSphere(0.2f, 1.7f), options);
   REQUIRE(run.outcome.finish);
   const RepairStage& repairs = run.outcome.finish->chosen.repairs;
   REQUIRE(repairs.refinement);
