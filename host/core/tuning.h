@@ -65,6 +65,13 @@ inline constexpr double kFeatureEdgeRatio = 1.5;
 /// sphere:L4 puts enough vertices along the cow's thin tail for no face to span it; 256 takes
 /// so many from everywhere else that more fits need a retry.
 inline constexpr double kFeatureMaxDensity = 128.0;
+/// Template edges (multiples of the uniform edge) within which a target vertex counts as near
+/// where the target crosses itself (--finish-sparse-at-crossings): wide enough that faces from
+/// around span the overlap, as on CGAL's man, whose arms pass a little into his torso.
+inline constexpr double kCrossingSparseReach = 2.5;
+/// Density (ratio to uniform) near where the target crosses itself (--finish-sparse-at-crossings):
+/// so low that the relaxation leaves those places to faces from around them.
+inline constexpr double kCrossingSparseDensity = 0.01;
 
 // ---- Sphere embedding (param/) ----
 

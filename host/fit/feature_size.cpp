@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "geometry/mesh_topology.h"
+#include "geometry/self_intersection.h"
+#include "geometry/triangle_geometry.h"
 
 namespace sdm {
 
@@ -39,11 +41,19 @@ std::vector<float> localFeatureSize(const TargetSurface& target) {
   return size;
 }
 
+namespace {
+
+// An equilateral face of area A / F has edge sqrt(4 A / (sqrt(3) F)).
+double uniformEdge(const TargetSurface& target, std::size_t templateFaces) {
+  return std::sqrt(4.0 * double(target.area()) / (std::sqrt(3.0) * double(std::max<std::size_t>(templateFaces, 1))));
+}
+
+}  // namespace
+
 std::vector<double> featureSizeDensity(const TargetSurface& target, std::size_t templateFaces,
                                        const FeatureDensityOptions& options) {
   const std::vector<float> lfs = localFeatureSize(target);
-  // An equilateral face of area A / F has edge sqrt(4 A / (sqrt(3) F)).
-  const double h = std::sqrt(4.0 * double(target.area()) / (std::sqrt(3.0) * double(std::max<std::size_t>(templateFaces, 1))));
+  const double h = uniformEdge(target, templateFaces);
   std::vector<double> density(lfs.size());
   for (std::size_t v = 0; v < lfs.size(); ++v) {
     const double ratio = h / std::max(options.edgeRatio * double(lfs[v]), 1e-30);
@@ -61,6 +71,38 @@ std::vector<double> featureSizeDensity(const TargetSurface& target, std::size_t 
     density = std::move(next);
   }
   return density;
+}
+
+std::size_t sparseAtCrossings(const TargetSurface& target, std::size_t templateFaces, std::vector<double>& density,
+                              double reach, double sparse) {
+  if (target.isPointCloud()) return 0;
+  const TriangleScene& scene = target.scene();
+  const std::vector<FacePair> pairs = findSelfIntersections(scene);
+  if (pairs.empty()) return 0;
+  std::vector<std::uint32_t> crossing;
+  for (const auto& [f, g] : pairs) crossing.push_back(f), crossing.push_back(g);
+  std::sort(crossing.begin(), crossing.end());
+  crossing.erase(std::unique(crossing.begin(), crossing.end()), crossing.end());
+  const float distance = float(reach * uniformEdge(target, templateFaces));
+  const auto corners = scene.positions();
+  const auto triangles = scene.triangles();
+  std::vector<std::uint8_t> near(density.size(), 0);
+  for (std::uint32_t g : crossing) {
+    const glm::uvec3 t = triangles[g];
+    const glm::vec3 a = corners[t.x], b = corners[t.y], c = corners[t.z];
+    const glm::vec3 centre = (a + b + c) / 3.0f;
+    const float radius = std::max({glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)}) + distance;
+    scene.forEachFaceNear(centre, radius, [&](std::uint32_t f) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = triangles[f][k];
+        if (!near[v] && closestPointOnTriangle(corners[v], a, b, c).distanceSquared <= distance * distance) near[v] = 1;
+      }
+    });
+  }
+  std::size_t count = 0;
+  for (std::size_t v = 0; v < density.size(); ++v)
+    if (near[v]) density[v] = sparse, ++count;
+  return count;
 }
 
 }  // namespace sdm

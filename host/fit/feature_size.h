@@ -30,4 +30,12 @@ struct FeatureDensityOptions {
 std::vector<double> featureSizeDensity(const TargetSurface& target, std::size_t templateFaces,
                                        const FeatureDensityOptions& options = {});
 
+/// Where the target crosses itself (an arm pushed into the torso), faces that follow both sheets
+/// cross each other; faces larger than the overlap span it instead. So every target vertex within
+/// `reach` template edges (h, as above) of a face that meets another away from a shared vertex
+/// gets density `sparse`. Returns how many did (0 for a target that crosses nowhere, or a point
+/// cloud).
+std::size_t sparseAtCrossings(const TargetSurface& target, std::size_t templateFaces, std::vector<double>& density,
+                              double reach = tuning::kCrossingSparseReach, double sparse = tuning::kCrossingSparseDensity);
+
 }  // namespace sdm

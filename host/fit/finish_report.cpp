@@ -12,7 +12,8 @@ std::string counted(std::size_t n, const char* one, const char* many) { return s
 
 // The sentence of a fit that is not fold-free: how many faces are left after how many attempts,
 // and whether they lie where the target crosses itself.
-std::string notFoldFree(std::size_t left, std::size_t attempts, std::size_t involved, const std::optional<TargetCrossings>& crossings) {
+std::string notFoldFree(std::size_t left, std::size_t attempts, std::size_t involved, const std::optional<TargetCrossings>& crossings,
+                        bool sparseAtCrossings) {
   std::string words = counted(left, "face is", "faces are") + " left flipped or crossing after " +
                       (attempts == 1 ? std::string("1 attempt") : std::to_string(attempts) + " attempts (the fewest of any attempt)") +
                       ": the template's vertices could not be placed fold-free there. ";
@@ -29,6 +30,7 @@ std::string notFoldFree(std::size_t left, std::size_t attempts, std::size_t invo
     else if (there == involved) words += (involved == 1 ? std::string("The face involved lies") : "All " + std::to_string(involved) + " faces involved lie") + where;
     else words += std::to_string(there) + " of the " + std::to_string(involved) + " faces involved lie" + where;
     if (there > 0) words += ", where a fit that lies on the target can hardly help crossing";
+    if (there > 0 && !sparseAtCrossings) words += " (--finish-sparse-at-crossings leaves such places to larger faces)";
     if (there > 0 && there < involved) words += "; for the others, " + tooThin;
   }
   return words + " (quality.flipped_face_list and quality.self_intersecting_pair_list say where)";
@@ -87,7 +89,7 @@ nlohmann::json FinishReport::toJson() const {
   j["fold_free"] = left == 0;
   if (left > 0) {
     const std::size_t involved = a.repairs.flips ? a.repairs.flips->remaining.size() : 0;
-    j["not_fold_free"] = notFoldFree(left, badFacesPerAttempt.size(), involved, targetCrossings);
+    j["not_fold_free"] = notFoldFree(left, badFacesPerAttempt.size(), involved, targetCrossings, sparseAtCrossings);
     if (targetCrossings)
       j["target_crossings"] = {{"pairs", targetCrossings->pairs}, {"bad_faces_there", targetCrossings->facesThere},
                                {"bad_faces", involved}};

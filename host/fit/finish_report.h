@@ -46,6 +46,7 @@ struct FinishReport {
   std::size_t featuresForced = 0;            // features put on their points although a face turned over
   /// Where the chosen attempt leaves bad faces: how many of them lie where the target crosses itself.
   std::optional<TargetCrossings> targetCrossings;
+  bool sparseAtCrossings = false;            // FinishOptions::sparseAtCrossings
   FinishParameters parameters;
   double seconds = 0.0;                      // the whole finish, every attempt
 

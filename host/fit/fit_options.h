@@ -71,6 +71,7 @@ struct FitOptions {
   int finishCoverageRounds = tuning::kCoverageRepairRounds;  // passes of the coverage repair after the lift (0: none)
   int finishRefinePasses = tuning::kRefinePasses;  // local refinements around faces still bad after the repairs (0: none)
   int finishRetries = tuning::kFinishRetries;      // attempts again from a tilted turn while faces are left bad (0: none)
+  bool finishSparseAtCrossings = false;  // few template vertices where the target crosses itself (sparseAtCrossings)
 
   bool verbose = false;
 };

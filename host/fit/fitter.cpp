@@ -324,6 +324,14 @@ void finishOnMesh(FitRun& run, TargetMapBeside& targetMap) {
     // Nowhere thin: exactly the uniform fit (not one with factors of 1 that differ in the last bit).
     if (denser > 0) targetDensity = std::move(feature);
   }
+  // Asked for: few vertices where the target crosses itself, whatever the density elsewhere.
+  std::optional<std::size_t> sparser;
+  if (options.finishSparseAtCrossings) {
+    std::vector<double> sparse = targetDensity.empty() ? std::vector<double>(run.target.positions().size(), 1.0) : targetDensity;
+    sparser = sparseAtCrossings(run.target, run.problem.triangles.size(), sparse);
+    if (*sparser > 0) targetDensity = std::move(sparse);
+  }
+  finishOptions.sparseAtCrossings = options.finishSparseAtCrossings;
   finishOptions.targetDensity = targetDensity;
   FinishResult finished = foldFreeFinish(run.problem.rest, run.problem.triangles, run.topology, run.state.positions,
                                          run.target, finishFeatures, finishOptions, run.progress);
@@ -331,6 +339,7 @@ void finishOnMesh(FitRun& run, TargetMapBeside& targetMap) {
   run.phases["finish"] = secondsSince(started);
   run.report["finish"] = finished.report.toJson();
   if (!featureDensity.is_null()) run.report["finish"]["feature_density"] = featureDensity;
+  if (sparser) run.report["finish"]["sparse_at_crossings"] = {{"target_vertices", *sparser}};
   run.finish = std::move(finished.report);
   std::fill(run.state.anchored.begin(), run.state.anchored.end(), std::uint8_t(1));
 }

@@ -134,6 +134,7 @@ FinishResult foldFreeFinish(std::span<const glm::vec3> rest, std::span<const glm
   FinishResult result;
   FinishReport& report = result.report;
   report.parameters = parametersOf(options);
+  report.sparseAtCrossings = options.sparseAtCrossings;
 
   // 1. Sphere maps. The fitter usually has the target's ready (computed while the learning ran).
   const TargetSphereMap computed = options.targetMap ? TargetSphereMap{} : targetSphereMap(target, progress);

@@ -50,6 +50,9 @@ struct FinishOptions {
   const TargetSphereMap* targetMap = nullptr;  // computed by the finish when not given
   const TemplateSphereMap* templateMap = nullptr;  // for `lambda`; computed by the finish when not given
   int retries = tuning::kFinishRetries;
+  /// targetDensity is sparse where the target crosses itself (the fit's --finish-sparse-at-crossings):
+  /// the report's words then do not suggest it.
+  bool sparseAtCrossings = false;
   /// Two retries at a time on threads of their own, the second dropped if the first is fold-free:
   /// the same result as one after the other (the repairs use about one core each).
   bool retriesSideBySide = false;

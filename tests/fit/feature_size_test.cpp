@@ -91,3 +91,42 @@ TEST_CASE("feature density puts more vertices on the cow's thin parts than unifo
   CHECK(b.outcome.report["finish"]["feature_density"]["denser_target_vertices"].get<std::size_t>() > 0);
   CHECK(b.quality.flippedFaces <= a.quality.flippedFaces + 2);
 }
+
+TEST_CASE("near where the target crosses itself the density is sparse", "[fit][density]") {
+  const WeldedMesh sphere = sphereMesh();
+  const float radius = glm::length(sphere.positions[0]);
+  // Spheres at x = 0 and x = 1.5 r, one target: they cross along the circle x = 0.75 r.
+  std::vector<glm::vec3> positions = sphere.positions;
+  std::vector<glm::uvec3> triangles = sphere.triangles;
+  const auto n = std::uint32_t(positions.size());
+  for (const glm::vec3& p : sphere.positions) positions.push_back(p + glm::vec3(1.5f * radius, 0, 0));
+  for (const glm::uvec3& t : sphere.triangles) triangles.push_back(t + glm::uvec3(n));
+  const TargetSurface target(positions, triangles);
+  const std::size_t templateFaces = 1280;
+  std::vector<double> density(positions.size(), 3.0);
+  const double reach = 2.0, sparse = 0.01;
+  const std::size_t count = sparseAtCrossings(target, templateFaces, density, reach, sparse);
+  // The template's edge spread evenly over both spheres (area 2 x 4 pi r^2 minus a little).
+  const double h = std::sqrt(4.0 * double(target.area()) / (std::sqrt(3.0) * double(templateFaces)));
+  // A vertex's distance to the crossing circle (radius sqrt(1 - 0.75^2) r in the plane x = 0.75 r).
+  const float circleRadius = radius * std::sqrt(1.0f - 0.75f * 0.75f);
+  auto toCircle = [&](const glm::vec3& p, float centre) {
+    const float x = p.x - centre;
+    return std::hypot(x - 0.75f * radius * (centre == 0.0f ? 1.0f : -1.0f), std::hypot(p.y, p.z) - circleRadius);
+  };
+  std::size_t sparseSeen = 0;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const float d = toCircle(positions[v], v < n ? 0.0f : 1.5f * radius);
+    // The crossing faces reach up to a face's size beyond the circle: only clear cases are judged.
+    if (d < float(reach * h)) CHECK(density[v] == sparse);
+    if (d > float(reach * h) + 2.0f * float(h)) CHECK(density[v] == 3.0);
+    sparseSeen += density[v] == sparse;
+  }
+  CHECK(count == sparseSeen);
+  CHECK(count > 0);
+  // One sphere alone crosses nowhere: nothing changes.
+  const TargetSurface alone(sphere.positions, sphere.triangles);
+  std::vector<double> untouched(sphere.positions.size(), 3.0);
+  CHECK(sparseAtCrossings(alone, templateFaces, untouched, reach, sparse) == 0);
+  CHECK(std::all_of(untouched.begin(), untouched.end(), [](double d) { return d == 3.0; }));
+}

@@ -87,4 +87,21 @@ TEST_CASE("the finish report says in words what is left, in the singular for one
              Catch::StartsWith("2 faces are left flipped or crossing after 3 attempts (the fewest of any attempt): "));
   CHECK_THAT(j["not_fold_free"].get<std::string>(),
              Catch::Contains("None of the 2 faces involved lies where the target crosses itself (1 pair of its faces meets)"));
+  CHECK_THAT(j["not_fold_free"].get<std::string>(), !Catch::Contains("--finish-sparse-at-crossings"));
+}
+
+TEST_CASE("the finish report suggests sparse crossings where faces are left there, unless they were", "[fit][report]") {
+  FinishReport report;
+  FlipRepairResult flips;
+  flips.intersectingAfter = 2;
+  flips.remaining = {12, 40};
+  report.chosen.repairs.flips = flips;
+  report.badFacesPerAttempt = {2};
+  report.targetCrossings = TargetCrossings{5, 2};
+  CHECK_THAT(report.toJson()["not_fold_free"].get<std::string>(),
+             Catch::Contains("All 2 faces involved lie where the target crosses itself (5 pairs of its faces meet), where a fit "
+                             "that lies on the target can hardly help crossing (--finish-sparse-at-crossings leaves such "
+                             "places to larger faces)"));
+  report.sparseAtCrossings = true;
+  CHECK_THAT(report.toJson()["not_fold_free"].get<std::string>(), !Catch::Contains("--finish-sparse-at-crossings"));
 }

@@ -79,6 +79,9 @@ void addFitFlags(CLI::App* command, FitFlags& flags, const std::string& progress
                       "(the best is kept; 0: none)")
       ->capture_default_str()
       ->check(within(ranges::kFinishRetries));
+  command->add_flag("--finish-sparse-at-crossings", f.finishSparseAtCrossings,
+                    "Few template vertices where the target crosses itself, so that larger faces span the crossings "
+                    "(an arm pushed into the torso); a thin part that crosses itself, a tail, may fare worse");
   command->add_option("--progress", flags.progress, progressHelp);
   command->add_flag("--verbose", f.verbose, "More log lines");
 }
@@ -89,6 +92,8 @@ void applyFitFlags(const FitFlags& flags, FitRequest& request) {
   request.options.density = parseDensity(flags.density);
   if (request.options.density == DensityMode::Feature && request.options.method != FitMethod::Sdm)
     throw InputError("--density feature acts in the fold-free finish, which only --method sdm has");
+  if (request.options.finishSparseAtCrossings && request.options.method != FitMethod::Sdm)
+    throw InputError("--finish-sparse-at-crossings acts in the fold-free finish, which only --method sdm has");
   request.placement = parsePlacement(flags.placement);
   request.primitiveFraction = flags.primitiveFraction;
 }
@@ -124,7 +129,8 @@ nlohmann::json fitSettingsJson(const FitFlags& flags) {
           {"finish_sphere_eta", f.finishSphereEta},
           {"finish_coverage_rounds", f.finishCoverageRounds},
           {"finish_refine_passes", f.finishRefinePasses},
-          {"finish_retries", f.finishRetries}};
+          {"finish_retries", f.finishRetries},
+          {"finish_sparse_at_crossings", f.finishSparseAtCrossings}};
 }
 
 int fitThreads(const FitFlags& flags) {
