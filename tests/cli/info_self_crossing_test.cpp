@@ -8,6 +8,7 @@
 
 #include "io/mesh_io.h"
 #include "primitives/primitives.h"
+#include "sphere_through_itself.h"
 #include "support/test_support.h"
 
 using namespace sdm;
@@ -33,12 +34,8 @@ std::size_t evalCrossings(const std::filesystem::path& path) {
 
 TEST_CASE("sdm info counts where a surface crosses itself, as sdm eval does", "[cli]") {
   const auto dir = scratchDir("info-self-crossing");
-  Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L2"));
-  writeMesh(sphere, dir / "sphere.off");
-  // One vertex pushed through the sphere to beyond the far side: its fan of faces now passes
-  // through the faces there, and the mesh is still closed, manifold and genus 0.
-  sphere.positions[0] = -1.5f * sphere.positions[0];
-  writeMesh(sphere, dir / "pushed.off");
+  writeMesh(makePrimitive(parsePrimitiveSpec("sphere:L2")), dir / "sphere.off");
+  writeMesh(sphereThroughItself(), dir / "pushed.off");
 
   const nlohmann::json clean = infoJson(dir / "sphere.off");
   CHECK(clean["self_intersecting_pairs"] == 0);

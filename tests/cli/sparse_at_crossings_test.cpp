@@ -8,6 +8,7 @@
 
 #include "io/mesh_io.h"
 #include "primitives/primitives.h"
+#include "sphere_through_itself.h"
 #include "support/test_support.h"
 
 using namespace sdm;
@@ -30,17 +31,15 @@ nlohmann::json fitReport(const std::filesystem::path& dir, const std::string& ta
 
 TEST_CASE("sdm fit --finish-sparse-at-crossings thins the template out where the target crosses itself", "[cli]") {
   const auto dir = scratchDir("sparse-at-crossings");
-  Mesh sphere = makePrimitive(parsePrimitiveSpec("sphere:L2"));
-  writeMesh(sphere, dir / "sphere.off");
-  // One vertex pushed through the sphere to beyond the far side: its faces cross the far side's.
-  sphere.positions[0] = -1.5f * sphere.positions[0];
-  writeMesh(sphere, dir / "pushed.off");
+  const Mesh pushedSphere = sphereThroughItself();
+  writeMesh(makePrimitive(parsePrimitiveSpec("sphere:L2")), dir / "sphere.off");
+  writeMesh(pushedSphere, dir / "pushed.off");
 
   const nlohmann::json pushed = fitReport(dir, (dir / "pushed.off").string(), "--finish-sparse-at-crossings");
   REQUIRE(pushed["finish"]["sparse_at_crossings"]["target_vertices"].is_number());
   const auto touched = pushed["finish"]["sparse_at_crossings"]["target_vertices"].get<std::size_t>();
   CHECK(touched > 0);
-  CHECK(touched < sphere.positions.size());
+  CHECK(touched < pushedSphere.positions.size());
 
   // A target that crosses nowhere: nothing to thin out.
   const nlohmann::json clean = fitReport(dir, (dir / "sphere.off").string(), "--finish-sparse-at-crossings");

@@ -26,6 +26,19 @@ std::size_t extreme(const std::vector<glm::vec3>& positions, const glm::vec3& di
                      }) - positions.begin());
 }
 
+// The sphere and a copy of it `offset` along x, as one mesh (the copy's vertices after the sphere's).
+struct TwoSpheres {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+};
+TwoSpheres twoSpheres(const WeldedMesh& sphere, float offset) {
+  TwoSpheres two{sphere.positions, sphere.triangles};
+  const auto n = std::uint32_t(sphere.positions.size());
+  for (const glm::vec3& p : sphere.positions) two.positions.push_back(p + glm::vec3(offset, 0, 0));
+  for (const glm::uvec3& t : sphere.triangles) two.triangles.push_back(t + glm::uvec3(n));
+  return two;
+}
+
 }  // namespace
 
 TEST_CASE("the local feature size is half the thickness or half the gap", "[fit][density]") {
@@ -46,12 +59,8 @@ TEST_CASE("the local feature size is half the thickness or half the gap", "[fit]
     CHECK(featureSizeDensity(target, 1280)[top] == Approx(2.0).epsilon(0.15));
   }
   SECTION("two spheres 0.2 radii apart: half the gap where they face each other") {
-    std::vector<glm::vec3> positions = sphere.positions;
-    std::vector<glm::uvec3> triangles = sphere.triangles;
-    const auto n = std::uint32_t(positions.size());
-    for (const glm::vec3& p : sphere.positions) positions.push_back(p + glm::vec3(2.2f * radius, 0, 0));
-    for (const glm::uvec3& t : sphere.triangles) triangles.push_back(t + glm::uvec3(n));
-    const TargetSurface target(positions, triangles);
+    const TwoSpheres two = twoSpheres(sphere, 2.2f * radius);
+    const TargetSurface target(two.positions, two.triangles);
     const std::size_t facing = extreme(sphere.positions, {1, 0, 0});
     CHECK(localFeatureSize(target)[facing] == Approx(0.1 * radius).epsilon(0.05));
   }
@@ -96,12 +105,10 @@ TEST_CASE("near where the target crosses itself the density is sparse", "[fit][d
   const WeldedMesh sphere = sphereMesh();
   const float radius = glm::length(sphere.positions[0]);
   // Spheres at x = 0 and x = 1.5 r, one target: they cross along the circle x = 0.75 r.
-  std::vector<glm::vec3> positions = sphere.positions;
-  std::vector<glm::uvec3> triangles = sphere.triangles;
-  const auto n = std::uint32_t(positions.size());
-  for (const glm::vec3& p : sphere.positions) positions.push_back(p + glm::vec3(1.5f * radius, 0, 0));
-  for (const glm::uvec3& t : sphere.triangles) triangles.push_back(t + glm::uvec3(n));
-  const TargetSurface target(positions, triangles);
+  const TwoSpheres two = twoSpheres(sphere, 1.5f * radius);
+  const std::vector<glm::vec3>& positions = two.positions;
+  const auto n = std::uint32_t(sphere.positions.size());
+  const TargetSurface target(two.positions, two.triangles);
   const std::size_t templateFaces = 1280;
   std::vector<double> density(positions.size(), 3.0);
   const double reach = 2.0, sparse = 0.01;
