@@ -67,8 +67,9 @@ inline constexpr double kFeatureEdgeRatio = 1.5;
 inline constexpr double kFeatureMaxDensity = 128.0;
 /// Template edges (multiples of the uniform edge) within which a target vertex counts as near
 /// where the target crosses itself (--finish-sparse-at-crossings): wide enough that faces from
-/// around span the overlap, as on CGAL's man, whose arms pass a little into his torso.
-inline constexpr double kCrossingSparseReach = 2.5;
+/// around span the overlap where CGAL's man's arms pass into his torso (1 is not), and no wider,
+/// since larger faces there turn over more often (docs/fitting.md).
+inline constexpr double kCrossingSparseReach = 2.0;
 /// Density (ratio to uniform) near where the target crosses itself (--finish-sparse-at-crossings):
 /// so low that the relaxation leaves those places to faces from around them.
 inline constexpr double kCrossingSparseDensity = 0.01;
