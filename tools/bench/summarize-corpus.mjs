@@ -1,13 +1,17 @@
 // Writes docs/corpus.md from the corpus benchmark's fit reports (tools/bench-corpus): a stamp, the
-// summary against the corpus targets, and one row per case and seed.
-// Usage: node summarize-corpus.mjs STAMP MACHINE REPORT.json...
+// summary against the corpus targets, one row per case and seed, and the cases onto a target that
+// crosses itself again with --finish-sparse-at-crossings.
+// Usage: node summarize-corpus.mjs STAMP MACHINE REPORT.json... [--sparse REPORT.json...]
 import { readFileSync, existsSync } from "node:fs";
 import { misses } from "./targets.mjs";
 
 // The corpus issue's targets on top of the fit issue's (targets.mjs), in the reports' units.
 const goal = { caseSeconds: 60, medianL5Seconds: 4, cowL4Seconds: 5, bunnySphereSeconds: 3, share: 0.98 };
 
-const [stamp, machine, ...files] = process.argv.slice(2);
+const [stamp, machine, ...args] = process.argv.slice(2);
+const split = args.indexOf("--sparse");
+const files = split < 0 ? args : args.slice(0, split);
+const sparseFiles = split < 0 ? [] : args.slice(split + 1);
 
 function kindOf(name) {
   if (name.startsWith("sphere4-")) return "sphere:L4 -> mesh";
@@ -16,7 +20,7 @@ function kindOf(name) {
   return "mesh -> mesh";
 }
 
-const rows = files.map((file) => {
+const rowOf = (file) => {
   const m = file.match(/([^/]*)-seed(\d+)\.json$/);
   const name = m[1];
   const row = { name, seed: Number(m[2]), kind: kindOf(name) };
@@ -24,7 +28,9 @@ const rows = files.map((file) => {
   if (!existsSync(file)) return { ...row, status: "failed", seconds: NaN, misses: ["failed"] };
   const r = JSON.parse(readFileSync(file, "utf8"));
   return { ...row, status: "ok", seconds: r.wall_seconds, memory: r.peak_memory_mb, q: r.quality, crossings: r.finish?.target_crossings, misses: misses(r.quality, { onPrimitive: row.kind === "mesh -> sphere" }) };
-});
+};
+const rows = files.map(rowOf);
+const sparseRows = sparseFiles.map(rowOf);
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -91,5 +97,27 @@ for (const r of rows) {
       `${q.output_to_target.p95_percent.toFixed(3)} % | ${q.output_to_target.max_percent.toFixed(2)} % | ` +
       `${r.crossings ? `${r.crossings.bad_faces_there} of ${r.crossings.bad_faces}` : "-"} | ${fmt(r.seconds)} | ${r.memory.toFixed(0)} MB | ${r.misses.join(", ") || "-"} |`,
   );
+}
+if (sparseRows.length > 0) {
+  const key = (r) => `${r.name} ${r.seed}`;
+  const byKey = new Map(rows.map((r) => [key(r), r]));
+  const shown = (r) => (r.status !== "ok" ? r.status : `${r.q.flipped_faces} / ${r.q.self_intersecting_pairs}, ${fmt(r.seconds)}, ${r.misses.join(", ") || "met"}`);
+  const metBefore = sparseRows.filter((r) => byKey.get(key(r))?.misses.length === 0).length;
+  const metAfter = sparseRows.filter((r) => r.misses.length === 0).length;
+  const withFlag = good - metBefore + metAfter;
+  lines.push("");
+  lines.push("## Targets that cross themselves, with --finish-sparse-at-crossings");
+  lines.push("");
+  lines.push(
+    `The cases onto a mesh that crosses itself, again with \`--finish-sparse-at-crossings\` ([fitting.md](fitting.md#where-the-target-crosses-itself)): ${metBefore} of ${sparseRows.length} meet every target by default, ${metAfter} with the flag. ` +
+      `With the flag on exactly these, ${withFlag} of ${rows.length} cases (${((100 * withFlag) / rows.length).toFixed(1)} %) would meet every target.`,
+  );
+  lines.push("");
+  lines.push("| case | seed | default: flipped / crossing, time, misses | with the flag |");
+  lines.push("| --- | ---: | --- | --- |");
+  for (const r of sparseRows) {
+    const before = byKey.get(key(r));
+    lines.push(`| ${r.name} | ${r.seed} | ${before ? shown(before) : "-"} | ${shown(r)} |`);
+  }
 }
 console.log(lines.join("\n"));
