@@ -50,6 +50,7 @@ TEST_CASE("sdm info counts where a surface crosses itself, as sdm eval does", "[
   const CommandResult cow = runSdm("info " + shellQuote(assetPath("cow.off").string()));
   REQUIRE(cow.exitCode == 0);
   CHECK(cow.out.find("self-crossing    95 face pairs meet") != std::string::npos);
+  CHECK(cow.out.find("--finish-sparse-at-crossings") != std::string::npos);
   CHECK(evalCrossings(assetPath("cow.off")) == 95);
 }
 

@@ -80,10 +80,13 @@ void printText(const MeshReport& r, std::optional<std::size_t> crossings, const 
   row("degenerate", std::to_string(r.degenerateFaces) + " faces");
   row("non-finite", std::to_string(r.nonFiniteCoordinates) + " vertices");
   row("unreferenced", std::to_string(r.unreferencedVertices) + " vertices");
-  if (crossings)
+  if (crossings) {
+    // What a fit onto it can do there (docs/fitting.md, "Where the target crosses itself").
+    const std::string fitThere = " (a fit that lies on it crosses there too; sdm fit --finish-sparse-at-crossings can span such places with larger faces)";
     row("self-crossing", *crossings == 0   ? std::string("none")
-                         : *crossings == 1 ? std::string("1 face pair meets (a fit that lies on it crosses there too)")
-                                           : std::to_string(*crossings) + " face pairs meet (a fit that lies on it crosses there too)");
+                         : *crossings == 1 ? "1 face pair meets" + fitThere
+                                           : std::to_string(*crossings) + " face pairs meet" + fitThere);
+  }
   row("as template", templateVerdict(r));
   row("as target", target.summary());
 }
