@@ -107,7 +107,6 @@ TEST_CASE("near where the target crosses itself the density is sparse", "[fit][d
   // Spheres at x = 0 and x = 1.5 r, one target: they cross along the circle x = 0.75 r.
   const TwoSpheres two = twoSpheres(sphere, 1.5f * radius);
   const std::vector<glm::vec3>& positions = two.positions;
-  const auto n = std::uint32_t(sphere.positions.size());
   const TargetSurface target(two.positions, two.triangles);
   const std::size_t templateFaces = 1280;
   std::vector<double> density(positions.size(), 3.0);
@@ -117,13 +116,10 @@ TEST_CASE("near where the target crosses itself the density is sparse", "[fit][d
   const double h = std::sqrt(4.0 * double(target.area()) / (std::sqrt(3.0) * double(templateFaces)));
   // A vertex's distance to the crossing circle (radius sqrt(1 - 0.75^2) r in the plane x = 0.75 r).
   const float circleRadius = radius * std::sqrt(1.0f - 0.75f * 0.75f);
-  auto toCircle = [&](const glm::vec3& p, float centre) {
-    const float x = p.x - centre;
-    return std::hypot(x - 0.75f * radius * (centre == 0.0f ? 1.0f : -1.0f), std::hypot(p.y, p.z) - circleRadius);
-  };
+  auto toCircle = [&](const glm::vec3& p) { return std::hypot(p.x - 0.75f * radius, std::hypot(p.y, p.z) - circleRadius); };
   std::size_t sparseSeen = 0;
   for (std::size_t v = 0; v < positions.size(); ++v) {
-    const float d = toCircle(positions[v], v < n ? 0.0f : 1.5f * radius);
+    const float d = toCircle(positions[v]);
     // The crossing faces reach up to a face's size beyond the circle: only clear cases are judged.
     if (d < float(reach * h)) CHECK(density[v] == sparse);
     if (d > float(reach * h) + 2.0f * float(h)) CHECK(density[v] == 3.0);

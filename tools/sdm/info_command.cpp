@@ -82,7 +82,8 @@ void printText(const MeshReport& r, std::optional<std::size_t> crossings, const 
   row("unreferenced", std::to_string(r.unreferencedVertices) + " vertices");
   if (crossings) {
     // What a fit onto it can do there (docs/fitting.md, "Where the target crosses itself").
-    const std::string fitThere = " (a fit that lies on it crosses there too; sdm fit --finish-sparse-at-crossings can span such places with larger faces)";
+    const std::string fitThere =
+        " (a fit that lies on it crosses there too; sdm fit --finish-sparse-at-crossings can span such places with larger faces)";
     row("self-crossing", *crossings == 0   ? std::string("none")
                          : *crossings == 1 ? "1 face pair meets" + fitThere
                                            : std::to_string(*crossings) + " face pairs meet" + fitThere);
