@@ -79,6 +79,44 @@ inline constexpr double kCrossingSparseDensity = 0.01;
 /// Directions (count) around a vertex tried when the progressive embedding places it: every
 /// 7.5 degrees, fine enough to find the opening between its placed neighbours.
 inline constexpr int kEmbeddingDirections = 48;
+/// Relaxations (count) of a vertex and of the vertex it returns from, as soon as the progressive
+/// embedding places it: they open the two thin faces of the split before the next vertex returns.
+inline constexpr int kEmbeddingInsertionPasses = 2;
+/// Sweeps (count) over every placed vertex each time the progressive embedding has grown by half:
+/// the coarse levels settle before the finer ones are built on them.
+inline constexpr int kEmbeddingLevelSweeps = 10;
+/// Height of a spherical or chart triangle below which it does not count as positive (share of
+/// its longest edge): rounding the positions to float, as the output does, cannot turn over a
+/// triangle this far from flat.
+inline constexpr double kPositiveHeightShare = 1e-5;
+/// A vertex's ring is relaxed in one gnomonic chart while every neighbour lies within this cosine
+/// of it (about 78 degrees): beyond, the chart stretches the ring too much and each face is
+/// measured in a chart of its own.
+inline constexpr double kCommonChartCosine = 0.2;
+/// Weight (share of the ring's mean face energy) of the sphere-side shape term of the relaxation
+/// on the target: an equilateral reference at this weight keeps spherical triangles from going
+/// flat, so that later moves have room, without steering the fit.
+inline constexpr double kSphereShapeWeight = 0.01;
+/// Regularization eps of the relaxation on the target (dimensionless, as det J): it starts at
+/// kLiftedEpsStart, so that a face turned against the target costs much but finitely and gets
+/// repaired, and is multiplied by kLiftedEpsDecay each sweep, down to kLiftedEpsEnd (nearly a barrier).
+inline constexpr double kLiftedEpsStart = 0.01;
+inline constexpr double kLiftedEpsEnd = 1e-4;
+inline constexpr double kLiftedEpsDecay = 0.9;
+/// Pull of a vertex toward its correspondence at the start of the relaxation (the ring's energy
+/// per squared ring spacing, dimensionless): a vertex one spacing from its correspondence feels
+/// about its ring's own energy, so the start's layout is kept while the faces even out.
+inline constexpr double kLiftedPullStrength = 1.0;
+/// Learning rate of the learning on the sphere at its start and its end (dimensionless, eq. 10):
+/// lower than the 3D learning's, since its start is laid out globally already.
+inline constexpr double kSphereLearningEpsStart = 0.3;
+inline constexpr double kSphereLearningEpsEnd = 0.02;
+/// Neighbourhood width (rings) at the end of the learning on the sphere: the winner and, weakly,
+/// its ring.
+inline constexpr double kSphereLearningSigmaEnd = 0.3;
+/// A feature point is drawn like this many ordinary control points (ratio to their mean weight),
+/// in the 3D learning and the learning on the sphere alike: its vertex is pulled there often.
+inline constexpr double kFeatureDrawWeight = 20.0;
 
 // ---- Averaging fits (shape/, `sdm average`) ----
 
@@ -150,6 +188,16 @@ inline constexpr double kFeaturePullGrowth = 4.0;
 inline constexpr int kFeatureRounds = 20;
 
 // ---- Repairs ----
+
+/// Where the repairs try a vertex on the sphere (fractions of the way from it toward each ring
+/// neighbour and each ring edge's middle): spread over its star, whose positivity test refuses
+/// the points outside it.
+inline constexpr std::array<double, 5> kStarDepths{0.1, 0.25, 0.45, 0.65, 0.85};
+/// Fractions of the way toward the ring's centre tried as well: the centre itself evens the star.
+inline constexpr std::array<double, 4> kStarCentreDepths{0.25, 0.5, 0.75, 1.0};
+/// The coverage repair's depths (fractions, as kStarDepths): fewer, since each candidate costs a
+/// coverage measure of the star's samples, and it tries points toward its farthest samples too.
+inline constexpr std::array<double, 3> kCoverageStarDepths{0.15, 0.4, 0.7};
 
 /// Side of a cell of the repairs' crossing grid (in mean face-box extents): a query, one face's
 /// box, then meets about 2 x 2 x 2 cells of a few faces each.

@@ -249,7 +249,7 @@ class StarCoverage {
 // Candidates: the star's usual points, and points toward the star's farthest samples.
 std::vector<dvec3> candidatesFor(const StarMover& mover, const StarCoverage& coverage, const SampleAssignment& samples,
                                  const LiftedMesh& mesh, std::uint32_t v) {
-  std::vector<dvec3> candidates = mover.starCandidates(v, {0.15, 0.4, 0.7});
+  std::vector<dvec3> candidates = mover.starCandidates(v, tuning::kCoverageStarDepths);
   std::vector<std::pair<double, std::uint32_t>> far;
   const glm::vec3 here(mesh.surface[v]);
   for (std::uint32_t s : coverage.samples()) far.push_back({coverage.distance(s, here), s});

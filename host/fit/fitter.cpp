@@ -58,11 +58,11 @@ std::vector<double> selectionWeights(const TargetSurface& target, const FitOptio
   } else {
     for (std::size_t i = 0; i < control.size(); ++i) weights[i] = control.areas[i];
   }
-  // A feature point is drawn like twenty ordinary points, so its vertex is pulled there often.
+  // A feature point is drawn like tuning::kFeatureDrawWeight ordinary points.
   double mean = 0.0;
   for (std::size_t i = 0; i < control.size(); ++i) mean += weights[i];
   mean /= double(std::max<std::size_t>(control.size(), 1));
-  for (std::size_t k = 0; k < featureCount; ++k) weights[control.size() + k] = 20.0 * mean;
+  for (std::size_t k = 0; k < featureCount; ++k) weights[control.size() + k] = tuning::kFeatureDrawWeight * mean;
   return weights;
 }
 

@@ -73,10 +73,6 @@ std::vector<dvec3> sphereMapOf(std::span<const glm::vec3> positions, std::span<c
   }
   SphereMapOptions options;
   options.lambda = lambda;
-  // Full-resolution sweeps bring the map nearer its energy's minimum (the target's: nearer area
-  // preservation, which the fit needs at thin parts).
-  options.finalSweeps = int(std::clamp<std::size_t>(tuning::kSphereMapSweepMoves / std::max<std::size_t>(positions.size(), 1),
-                                                    tuning::kSphereMapMinSweeps, tuning::kSphereMapMaxSweeps));
   return embedOnSphere(positions, triangles, options, progress).positions;
 }
 

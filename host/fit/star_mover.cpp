@@ -111,7 +111,7 @@ double StarMover::badnessAround(std::uint32_t v, const glm::vec3& moved, std::ui
   return sum;
 }
 
-std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::initializer_list<double> depths) const {
+std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::span<const double> depths) const {
   const dvec3 from = mesh_.sphere[v];
   dvec3 mean(0.0);
   std::vector<dvec3> candidates;
@@ -125,11 +125,11 @@ std::vector<dvec3> StarMover::starCandidates(std::uint32_t v, std::initializer_l
     }
   }
   const dvec3 centre = glm::normalize(mean);
-  for (double t : {0.25, 0.5, 0.75, 1.0}) candidates.push_back(glm::normalize((1.0 - t) * from + t * centre));
+  for (double t : tuning::kStarCentreDepths) candidates.push_back(glm::normalize((1.0 - t) * from + t * centre));
   return candidates;
 }
 
-std::vector<AtlasPoint> StarMover::surfaceCandidates(std::uint32_t v, std::initializer_list<double> depths) const {
+std::vector<AtlasPoint> StarMover::surfaceCandidates(std::uint32_t v, std::span<const double> depths) const {
   const glm::vec3 from(mesh_.surface[v]);
   glm::vec3 mean(0.0f);
   std::vector<glm::vec3> points;
@@ -143,7 +143,7 @@ std::vector<AtlasPoint> StarMover::surfaceCandidates(std::uint32_t v, std::initi
     }
   }
   const glm::vec3 centre = mean / float(std::max<std::size_t>(ring.size(), 1));
-  for (double t : {0.25, 0.5, 0.75, 1.0}) points.push_back(glm::mix(from, centre, float(t)));
+  for (double t : tuning::kStarCentreDepths) points.push_back(glm::mix(from, centre, float(t)));
   std::vector<AtlasPoint> candidates;
   candidates.reserve(points.size());
   for (const glm::vec3& p : points) {

@@ -5,13 +5,13 @@
 // and faces crossing others. The finish's repairs (flip_repair.h, coverage_repair.h) decide which
 // moves to keep.
 #include <cstdint>
-#include <initializer_list>
 #include <limits>
 #include <span>
 #include <vector>
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include "core/tuning.h"
 #include "geometry/face_box_grid.h"
 #include "geometry/outward_box.h"
 #include "geometry/mesh_topology.h"
@@ -69,12 +69,12 @@ class StarMover {
   /// Sphere points inside v's star at several depths: toward each neighbour, toward the middle of
   /// each edge of the ring, toward the ring's centre (the positivity test refuses what leaves it).
   /// `depths`: fractions of the way there.
-  std::vector<glm::dvec3> starCandidates(std::uint32_t v, std::initializer_list<double> depths = {0.1, 0.25, 0.45, 0.65, 0.85}) const;
+  std::vector<glm::dvec3> starCandidates(std::uint32_t v, std::span<const double> depths = tuning::kStarDepths) const;
 
   /// Target points near v's ring: v moved in space toward each neighbour, each ring edge's middle
   /// and the ring's centre (same depths as starCandidates), then projected onto the target by a
   /// walk from where v is (so it stays on the same sheet of a thin part).
-  std::vector<AtlasPoint> surfaceCandidates(std::uint32_t v, std::initializer_list<double> depths = {0.1, 0.25, 0.45, 0.65, 0.85}) const;
+  std::vector<AtlasPoint> surfaceCandidates(std::uint32_t v, std::span<const double> depths = tuning::kStarDepths) const;
 
   /// Whether every face around v stays clearly positive on the sphere with v at y.
   bool positiveAround(std::uint32_t v, const glm::dvec3& y) const;

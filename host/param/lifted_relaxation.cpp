@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/stopwatch.h"
+#include "core/tuning.h"
 #include "param/ring_optimizer.h"
 #include "param/sphere_embedding.h"
 #include "param/vertex_colouring.h"
@@ -79,10 +80,10 @@ class LiftedVertexRelaxer {
       ringArea += face.area;
     }
     spacing /= double(faces.size());
-    // The sphere-side shape term: an equilateral reference, weighted at 1 % of the ring's energy,
-    // keeps spherical triangles from going flat so that later moves have room.
+    // The sphere-side shape term (tuning::kSphereShapeWeight): an equilateral reference keeps
+    // spherical triangles from going flat so that later moves have room.
     static const dmat2 equilateralInverse = glm::inverse(dmat2(dvec2(1.0, 0.0), dvec2(0.5, 0.8660254037844386)));
-    const double shapeWeight = 0.01 * ringArea / double(faces.size());
+    const double shapeWeight = tuning::kSphereShapeWeight * ringArea / double(faces.size());
     for (std::size_t i = 0; i < faces.size(); ++i) {
       ring[i].onSphere.referenceInverse = equilateralInverse;
       ring[i].onSphere.area = shapeWeight;
@@ -176,7 +177,7 @@ LiftedRelaxResult relaxLifted(const SphericalAtlas& atlas, const MeshTopology& t
   LiftedRelaxResult result;
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     const double fade = options.pullSweeps > 0 ? std::max(0.0, 1.0 - double(sweep) / options.pullSweeps) : 0.0;
-    const double eps = std::max(options.epsEnd, options.epsStart * std::pow(0.9, sweep));
+    const double eps = std::max(options.epsEnd, options.epsStart * std::pow(tuning::kLiftedEpsDecay, sweep));
     for (const auto& colour : colours)
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, colour.size(), 32), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i < r.end(); ++i) {

@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "geometry/mesh_topology.h"
 #include "param/reference_shapes.h"
+#include "core/tuning.h"
 #include "param/spherical_atlas.h"
 
 namespace sdm {
@@ -26,11 +27,11 @@ struct LiftedMesh {
 void liftAll(const SphericalAtlas& atlas, LiftedMesh& mesh);
 
 struct LiftedRelaxOptions {
-  int sweeps = 60;
-  double lambda = 1.0;      // area weight
-  double pull = 1.0;        // initial pull strength (in units of the ring's energy per spacing^2)
-  int pullSweeps = 30;      // the pull fades linearly to 0 over these sweeps
-  double epsStart = 0.01, epsEnd = 1e-4;  // regularization of the target-side energy, shrinking 10 % a sweep
+  int sweeps = tuning::kRelaxSweeps;
+  double lambda = tuning::kRelaxLambda;  // area weight
+  double pull = tuning::kLiftedPullStrength;  // initial pull strength (in units of the ring's energy per spacing^2)
+  int pullSweeps = 0;                         // the pull fades linearly to 0 over these sweeps
+  double epsStart = tuning::kLiftedEpsStart, epsEnd = tuning::kLiftedEpsEnd;  // regularization of the target-side energy
 };
 
 struct LiftedRelaxResult {

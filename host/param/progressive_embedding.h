@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/progress.h"
+#include "core/tuning.h"
 
 namespace sdm {
 
@@ -44,8 +45,8 @@ class VertexRelaxer {
 };
 
 struct ProgressiveOptions {
-  int insertionPasses = 2;  // relaxations of the returning vertex and its parent
-  int levelSweeps = 10;     // sweeps over all vertices each time the mesh has grown by half
+  int insertionPasses = tuning::kEmbeddingInsertionPasses;  // relaxations of the returning vertex and its parent
+  int levelSweeps = tuning::kEmbeddingLevelSweeps;  // sweeps over all vertices each time the mesh has grown by half
   double referenceArea = 4.0 * 3.14159265358979323846;  // what the reference triangles add up to
   const char* phase = "sphere map";
 };
@@ -72,14 +73,14 @@ inline double sphericalOrientation(const glm::dvec3& a, const glm::dvec3& b, con
 
 namespace sdm {
 
-/// Positive with a margin relative to the triangle's size: its smallest height is at least 1e-5 of
-/// its longest edge, so rounding the positions to float (the output) cannot turn it over; the same
-/// rule as the ring optimizer's.
+/// Positive with a margin relative to the triangle's size: its smallest height is at least
+/// tuning::kPositiveHeightShare of its longest edge, so rounding the positions to float (the
+/// output) cannot turn it over; the same rule as the ring optimizer's.
 inline bool clearlyPositiveOnSphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 u = b - a, v = c - a, w = c - b;
   const double longest2 = std::max({u.x * u.x + u.y * u.y + u.z * u.z, v.x * v.x + v.y * v.y + v.z * v.z,
                                     w.x * w.x + w.y * w.y + w.z * w.z});
-  return sphericalOrientation(a, b, c) > 1e-5 * longest2;
+  return sphericalOrientation(a, b, c) > tuning::kPositiveHeightShare * longest2;
 }
 
 }  // namespace sdm

@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/tuning.h"
+
 namespace sdm {
 namespace {
 
@@ -27,17 +29,21 @@ struct FaceJacobian {
   dmat2 j, ja, jb;
 };
 
-FaceJacobian jacobianAt(const RingFace& face, const dvec2& x) {
+// The face's Jacobian alone, for the line search, which needs no derivatives.
+dmat2 jacobianOnly(const RingFace& face, const dvec2& x) {
   dvec2 q[3] = {face.corners[0], face.corners[1], face.corners[2]};
   q[face.corner] = x;
-  const dmat2 p(q[1] - q[0], q[2] - q[0]);
+  return dmat2(q[1] - q[0], q[2] - q[0]) * face.referenceInverse;
+}
+
+FaceJacobian jacobianAt(const RingFace& face, const dvec2& x) {
   const dvec2 ex(1.0, 0.0), ey(0.0, 1.0);
   auto derivative = [&](const dvec2& axis) {
     if (face.corner == 0) return dmat2(-axis, -axis) * face.referenceInverse;
     if (face.corner == 1) return dmat2(axis, dvec2(0.0)) * face.referenceInverse;
     return dmat2(dvec2(0.0), axis) * face.referenceInverse;
   };
-  return {p * face.referenceInverse, derivative(ex), derivative(ey)};
+  return {jacobianOnly(face, x), derivative(ex), derivative(ey)};
 }
 
 // Value, gradient and Hessian of one face's energy in the chart coordinates of the vertex.
@@ -92,11 +98,11 @@ bool clearlyPositiveInChart(const RingFace& face, const dvec2& x) {
   q[face.corner] = x;
   const dvec2 e1 = q[1] - q[0], e2 = q[2] - q[0], e3 = q[2] - q[1];
   const double longest2 = std::max({glm::length2(e1), glm::length2(e2), glm::length2(e3)});
-  return e1.x * e2.y - e1.y * e2.x > 1e-5 * longest2;
+  return e1.x * e2.y - e1.y * e2.x > tuning::kPositiveHeightShare * longest2;
 }
 
 double shapeEnergy(const RingFace& face, const dvec2& x) {
-  const dmat2 j = jacobianAt(face, x).j;
+  const dmat2 j = jacobianOnly(face, x);
   return det(j) > 0.0 ? distortionEnergy(j, face.area, RingEnergy{0.0, 0.0, true}) : 0.0;
 }
 
@@ -120,18 +126,22 @@ RingMove optimizeRing(std::span<RingFace> faces, dvec2 x0, const RingEnergy& e, 
   bool wasClear[128];
   const std::size_t tracked = std::min<std::size_t>(faces.size(), 128);
   for (std::size_t i = 0; i < tracked; ++i) wasClear[i] = clearlyPositiveInChart(faces[i], x0);
+  // The energy at a trial position; `valid` false (and the energy unfinished) where the move would
+  // close a face it must keep open.
   auto energyAt = [&](const dvec2& at, bool& valid) {
     double total = pull.weight * glm::length2(at - pull.target);
     valid = true;
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const RingFace& face = faces[i];
-      const FaceJacobian f = jacobianAt(face, at);
       if (e.keepValid && !clearlyPositiveInChart(face, at)) {
-        const bool opening = i < tracked && !wasClear[i] && chartOrientation(face, at) > 0.0 &&
-                             chartOrientation(face, at) >= chartOrientation(face, x0);
-        if (!opening) valid = false;
+        const double orientation = chartOrientation(face, at);
+        const bool opening = i < tracked && !wasClear[i] && orientation > 0.0 && orientation >= chartOrientation(face, x0);
+        if (!opening) {
+          valid = false;
+          return total;
+        }
       }
-      total += distortionEnergy(f.j, face.area, e);
+      total += distortionEnergy(jacobianOnly(face, at), face.area, e);
     }
     return total;
   };

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/stopwatch.h"
+#include "core/tuning.h"
 #include "param/progressive_embedding.h"
 #include "param/ring_optimizer.h"
 #include "param/vertex_colouring.h"
@@ -103,7 +104,7 @@ bool relaxVertex(std::uint32_t w, std::vector<dvec3>& sphere, std::span<const gl
         face.corners[k] = dvec2(0.0);
         continue;
       }
-      if (!(glm::dot(sphere[t[k]], sphere[w]) > 0.2)) {  // a ring this wide has no good common chart
+      if (!(glm::dot(sphere[t[k]], sphere[w]) > tuning::kCommonChartCosine)) {  // a ring this wide has no good common chart
         return relaxWideVertex(w, sphere, faces, facesOf, referenceFor, lambda);
       }
       face.corners[k] = chart.map(sphere[t[k]]);
@@ -142,6 +143,11 @@ class OwnShapeRelaxer final : public VertexRelaxer {
 
 }  // namespace
 
+int fullResolutionSweeps(std::size_t vertices) {
+  return int(std::clamp<std::size_t>(tuning::kSphereMapSweepMoves / std::max<std::size_t>(vertices, 1),
+                                     tuning::kSphereMapMinSweeps, tuning::kSphereMapMaxSweeps));
+}
+
 std::size_t countInvertedOnSphere(std::span<const glm::dvec3> sphere, std::span<const glm::uvec3> triangles) {
   std::size_t inverted = 0;
   for (const glm::uvec3& t : triangles) inverted += !(sphericalOrientation(sphere[t.x], sphere[t.y], sphere[t.z]) > 0.0);
@@ -153,15 +159,14 @@ SphereMap embedOnSphere(std::span<const glm::vec3> positions, std::span<const gl
   const auto started = std::chrono::steady_clock::now();
   OwnShapeRelaxer relaxer(options.lambda);
   ProgressiveOptions progressive;
-  progressive.insertionPasses = options.insertionPasses;
-  progressive.levelSweeps = options.levelSweeps;
   auto asPlaced = [](const std::array<std::uint32_t, 4>&, const std::array<dvec3, 4>& placement) { return placement; };
   SphereMap map;
   map.positions = embedProgressively(positions, triangles, asPlaced, relaxer, progressive, progress);
-  if (options.finalSweeps > 0) {
+  const int finalSweeps = options.finalSweeps.value_or(fullResolutionSweeps(positions.size()));
+  if (finalSweeps > 0) {
     const MeshTopology topology(positions.size(), triangles);
     const ReferenceShapes reference = referenceShapes(positions, triangles, 4.0 * M_PI);
-    relaxOnSphere(map.positions, triangles, topology, reference, options.lambda, options.finalSweeps, {});
+    relaxOnSphere(map.positions, triangles, topology, reference, options.lambda, finalSweeps, {});
   }
   map.invertedFaces = countInvertedOnSphere(map.positions, triangles);
   map.seconds = secondsSince(started);

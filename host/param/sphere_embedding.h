@@ -7,23 +7,28 @@
 //
 // The result is the common domain through which sdm makes fits fold-free (fitter.cpp): every
 // spherical triangle is positively oriented and the faces cover the sphere exactly once.
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "core/progress.h"
+#include "core/tuning.h"
 #include "geometry/mesh_topology.h"
 #include "param/reference_shapes.h"
 
 namespace sdm {
 
 struct SphereMapOptions {
-  int insertionPasses = 2;   // relaxation passes around each returning vertex
-  int levelSweeps = 10;      // sweeps over all vertices each time the mesh has grown by half
-  int finalSweeps = 40;      // distortion sweeps over the whole mesh at the end
-  double lambda = 30.0;      // area weight of the distortion energy: nearly area-preserving
+  double lambda = tuning::kRelaxLambda;  // area weight of the distortion energy
+  std::optional<int> finalSweeps;        // sweeps over the whole mesh at the end; default fullResolutionSweeps
 };
+
+/// Sweeps over the whole mesh after its progressive embedding: as many as
+/// tuning::kSphereMapSweepMoves vertex moves allow, within kSphereMapMinSweeps..kSphereMapMaxSweeps;
+/// they bring the map nearer its energy's minimum.
+int fullResolutionSweeps(std::size_t vertices);
 
 struct SphereMap {
   std::vector<glm::dvec3> positions;  // unit vectors, one per vertex

@@ -7,6 +7,7 @@
 
 #include "core/random.h"
 #include "core/stopwatch.h"
+#include "core/tuning.h"
 #include "geometry/point_grid.h"
 #include "geometry/ring_neighbourhood.h"
 #include "param/progressive_embedding.h"
@@ -98,7 +99,7 @@ SphereLearningResult learnOnSphere(const MeshTopology& topology, std::span<const
   double mean = 0.0;
   for (double w : weights) mean += w;
   mean /= double(std::max<std::size_t>(weights.size(), 1));
-  for (std::size_t k = 0; k < features.size(); ++k) all.push_back(20.0 * mean);  // as in the 3D learning
+  for (std::size_t k = 0; k < features.size(); ++k) all.push_back(tuning::kFeatureDrawWeight * mean);
   const WeightedSampler sampler(all);
   Random random(options.seed);
   const std::size_t total = options.selections;

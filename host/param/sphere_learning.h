@@ -14,14 +14,15 @@
 #include <glm/vec3.hpp>
 
 #include "core/progress.h"
+#include "core/tuning.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {
 
 struct SphereLearningOptions {
   std::size_t selections = 0;
-  double epsStart = 0.3, epsEnd = 0.02;
-  double sigmaStart = 3.0, sigmaEnd = 0.3;  // rings
+  double epsStart = tuning::kSphereLearningEpsStart, epsEnd = tuning::kSphereLearningEpsEnd;
+  double sigmaStart = tuning::kSphereLearningSigma, sigmaEnd = tuning::kSphereLearningSigmaEnd;  // rings
   std::uint64_t seed = 1;
 };
 
