@@ -46,6 +46,21 @@ inline constexpr int kPaperEta1 = 5;
 /// Energy-minimization sweeps (count) of the paper's method, a cap: the sweeps stop once D falls
 /// below thetaE, and 20 bounds a fit that never gets there.
 inline constexpr int kPaperEnergySweeps = 20;
+/// Control points farther than this from every face take no part in the energy minimization's
+/// correspondences (eq. 3's Omega_m): kEnergyReachSpacings mean control-point spacings plus
+/// kEnergyReachShare of the target's diagonal, so the search stays local yet reaches a face that
+/// still stands off the target.
+inline constexpr double kEnergyReachSpacings = 4.0;
+inline constexpr double kEnergyReachShare = 0.02;
+/// Length of the foldover test's rays (mean target edges, section 3.2.3): the paper's "short
+/// distance", within which a fold of the vertex's own neighbourhood lies.
+inline constexpr double kFoldRayEdges = 2.0;
+/// Rings (edges) within which a face the ray meets counts as the vertex's neighbourhood folded
+/// over it; a face farther off is another part of the mesh (a thin part's other side).
+inline constexpr std::uint32_t kFoldNearRings = 4;
+/// Side of a cell of the CPU backend's winner grid (multiples of the spacing a closed surface in
+/// the template's bounding box would give its vertices): about two vertices a cell.
+inline constexpr double kWinnerGridCellSpacings = 1.5;
 /// Selections one learning pass may make: a pass makes about 120,000 a second on this project's
 /// 2-core Debian 12 machine (`sdm fit sphere:L4 assets/cow.off --method som --eta0 20`), so the
 /// cap is hours. resolveParameters() refuses more, naming the option, before anything is allocated.

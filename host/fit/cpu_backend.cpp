@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/tuning.h"
 #include "fit/fit_kernels.h"
 #include "geometry/mesh_topology.h"
 
@@ -16,7 +17,7 @@ float winnerGridCellSize(std::span<const glm::vec3> positions) {
   const glm::vec3 e = glm::max(hi - lo, glm::vec3(1e-12f));
   // A closed surface in this box has an area of the order of the box's surface.
   const float boxArea = 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x);
-  return 1.5f * std::sqrt(boxArea / float(std::max<std::size_t>(positions.size(), 1)));
+  return float(tuning::kWinnerGridCellSpacings) * std::sqrt(boxArea / float(std::max<std::size_t>(positions.size(), 1)));
 }
 
 CpuBackend::CpuBackend(int threads) : threads_(threads > 0 ? threads : int(std::thread::hardware_concurrency())) {}

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/tuning.h"
 #include "geometry/triangle_scene.h"
 
 namespace sdm {
@@ -48,7 +49,8 @@ EnergySweep energySweep(const MeshTopology& topology, std::span<const glm::uvec3
                         bool onTarget, std::span<const std::uint8_t> fixed, std::vector<glm::vec3>& positions,
                         std::vector<std::uint32_t>& hints) {
   const ControlPoints& control = target.controlPoints();
-  const float reach = 4.0f * target.meanControlSpacing() + 0.02f * target.diagonal();
+  const float reach = float(tuning::kEnergyReachSpacings) * target.meanControlSpacing() +
+                      float(tuning::kEnergyReachShare) * target.diagonal();
   backend.setPositions(positions);
   const FaceCorrespondences correspondences = correspondFaces(positions, triangles, control.positions, reach);
   std::vector<float> sums(triangles.size());

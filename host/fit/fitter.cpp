@@ -233,7 +233,7 @@ void learn(FitRun& run, bool restartOnFolds) {
   nlohmann::json passes = nlohmann::json::array();
   const auto started = Clock::now();
   int restarts = 0;
-  const float foldReach = 2.0f * run.target.meanEdgeLength();
+  const float foldReach = float(tuning::kFoldRayEdges) * run.target.meanEdgeLength();
   for (;;) {
     const PassStatistics stats = runLearningPass(context, run.state, schedule, config, random, run.progress);
     nlohmann::json pass = passJson(stats);

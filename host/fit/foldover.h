@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/tuning.h"
 #include "geometry/mesh_topology.h"
 #include "surface/target_surface.h"
 
@@ -16,7 +17,8 @@ namespace sdm {
 /// Vertices that fail the paper's foldover test. `reach` is the ray length, `rings` how far (in
 /// edges) a hit face may be and still count as near.
 std::vector<std::uint32_t> foldedVertices(const MeshTopology& topology, std::span<const glm::uvec3> triangles,
-                                          std::span<const glm::vec3> positions, float reach, std::uint32_t rings = 4);
+                                          std::span<const glm::vec3> positions, float reach,
+                                          std::uint32_t rings = tuning::kFoldNearRings);
 
 /// Faces whose normal disagrees with the target normal at the closest target point.
 std::vector<std::uint32_t> flippedFaces(std::span<const glm::uvec3> triangles, std::span<const glm::vec3> positions,
