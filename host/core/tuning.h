@@ -8,6 +8,16 @@
 
 namespace sdm::tuning {
 
+// ---- Measuring a fit (eval/, `sdm eval`, every report's quality) ----
+
+/// Random points (count) on each surface, besides its vertices, for the distance figures: enough
+/// that the samples' seed moves them less than the quality targets' steps (`sdm eval` of a
+/// sphere:L4 -> bull fit, --seed 1-4: p95 0.270-0.280 %, coverage 99.20-99.25 %).
+inline constexpr std::size_t kQualitySamples = 100000;
+/// Covered means within this share of the target's diagonal (docs/metrics.md): the distance at
+/// which the fit's coverage target (>= 99.5 %) is stated.
+inline constexpr double kCoverageShare = 0.01;
+
 // ---- Learning (the paper's eq. 21 and the method notes' part B) ----
 
 /// Learning rate at the start and the end of a pass (dimensionless, eq. 10): the paper's values.
@@ -262,7 +272,7 @@ inline constexpr double kCoverageReachShare = 0.007;
 inline constexpr double kCoverageFaceReachShare = 0.002;
 /// Share of the diagonal beyond which a face point counts as far, whatever the size of its face:
 /// the coverage distance, at which the max distance of a fit starts to matter.
-inline constexpr double kCoverageFarReachShare = 0.01;
+inline constexpr double kCoverageFarReachShare = kCoverageShare;
 /// Mean template faces' areas (count) that a far face point weighs at least in the coverage
 /// repair: the max distance is one point's, most often on a sliver across a gap of the target,
 /// which its own area would hardly weigh.

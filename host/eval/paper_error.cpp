@@ -33,8 +33,6 @@ double errorDByIncidence(std::size_t vertexCount, std::span<const glm::uvec3> tr
 
 }  // namespace
 
-float fitterReach(const TargetSurface& target) { return 4.0f * target.meanControlSpacing() + 0.02f * target.diagonal(); }
-
 double paperErrorD(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                    const TargetSurface& target, float maxDistance) {
   const FaceCorrespondences correspondences =

@@ -15,10 +15,6 @@ namespace sdm {
 /// point-to-plane distance of the points of its faces, over 3 * (faces of the vertex), summed over
 /// vertices. Meshes that are not closed and consistently oriented get the same formula on their
 /// plain vertex-face incidence.
-/// The reach the fitter's energy minimization gives the correspondence search (kept in step with
-/// energySweep() in energy_minimization.cpp).
-float fitterReach(const TargetSurface& target);
-
 double paperErrorD(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                    const TargetSurface& target, float maxDistance);
 

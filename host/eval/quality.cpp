@@ -7,6 +7,7 @@
 #include <string>
 
 #include "eval/paper_error.h"
+#include "fit/energy_minimization.h"
 #include "geometry/self_intersection.h"
 #include "geometry/surface_sampling.h"
 #include "geometry/triangle_scene.h"
@@ -129,7 +130,7 @@ QualityReport evaluateQuality(std::span<const glm::vec3> positions, std::span<co
   report.coverage = fractionWithin(toOutput, report.coverageDistance);
 
   report.errorD = paperErrorD(positions, triangles, target,
-                              options.errorDMaxDistance > 0.0 ? float(options.errorDMaxDistance) : fitterReach(target));
+                              options.errorDMaxDistance > 0.0 ? float(options.errorDMaxDistance) : energyReach(target));
   if (!sourcePositions.empty()) report.distortion = measureDistortion(sourcePositions, positions, triangles);
   return report;
 }

@@ -44,13 +44,16 @@ double errorD(const MeshTopology& topology, const FaceCorrespondences& correspon
   return d;
 }
 
+float energyReach(const TargetSurface& target) {
+  return float(tuning::kEnergyReachSpacings) * target.meanControlSpacing() + float(tuning::kEnergyReachShare) * target.diagonal();
+}
+
 EnergySweep energySweep(const MeshTopology& topology, std::span<const glm::uvec3> triangles, const TargetSurface& target,
                         FitBackend& backend, const std::vector<std::vector<std::uint32_t>>& colours, float w,
                         bool onTarget, std::span<const std::uint8_t> fixed, std::vector<glm::vec3>& positions,
                         std::vector<std::uint32_t>& hints) {
   const ControlPoints& control = target.controlPoints();
-  const float reach = float(tuning::kEnergyReachSpacings) * target.meanControlSpacing() +
-                      float(tuning::kEnergyReachShare) * target.diagonal();
+  const float reach = energyReach(target);
   backend.setPositions(positions);
   const FaceCorrespondences correspondences = correspondFaces(positions, triangles, control.positions, reach);
   std::vector<float> sums(triangles.size());

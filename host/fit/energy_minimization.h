@@ -12,6 +12,11 @@
 
 namespace sdm {
 
+/// How far the energy minimization's correspondence search reaches (tuning::kEnergyReachSpacings
+/// control spacings plus kEnergyReachShare of the diagonal); error D uses it too, so that its
+/// figure matches the fit log.
+float energyReach(const TargetSurface& target);
+
 /// Omega_m for every face of the mesh at `positions` (points with no face within maxDistance
 /// are left out).
 FaceCorrespondences correspondFaces(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,

@@ -28,9 +28,7 @@ struct EvalOptions {
   std::string source;
   bool json = false;
   bool listDefects = false;
-  std::size_t samples = 100000;
-  std::uint64_t seed = 1;
-  double coverageFraction = 0.01;
+  QualityOptions quality;
 };
 
 WeldedMesh readMeasuredMesh(const std::string& path) { return measuredMesh(readMesh(path), path); }
@@ -58,7 +56,7 @@ void printText(const QualityReport& r, const EvalOptions& options, const WeldedM
   distances("mesh -> target", r.outputToTarget);
   distances("target -> mesh", r.targetToOutput);
   row("coverage", number(100.0 * r.coverage) + "% of target samples within " + number(r.coverageDistance) + " (" +
-                      number(100.0 * options.coverageFraction) + "% of the diagonal)");
+                      number(100.0 * options.quality.coverageFraction) + "% of the diagonal)");
   if (r.measuredAgainstData) row("without data", std::to_string(r.verticesWithoutData) + " vertices over no data");
   row("error D (eq. 3)", number(r.errorD));
   if (r.distortion) {
@@ -67,7 +65,8 @@ void printText(const QualityReport& r, const EvalOptions& options, const WeldedM
     row("area log ratio", "mean " + number(d.meanAreaLog) + ", max " + number(d.maxAreaLog));
     row("conformal ratio", "mean " + number(d.meanConformal) + ", max " + number(d.maxConformal));
   }
-  row("samples", std::to_string(options.samples) + " per surface plus vertices, seed " + std::to_string(options.seed));
+  row("samples", std::to_string(options.quality.samples) + " per surface plus vertices, seed " +
+                     std::to_string(options.quality.seed));
   if (options.listDefects) {
     std::string flipped, crossing;
     for (std::uint32_t f : r.flippedFaceList) flipped += " " + std::to_string(f);
@@ -90,22 +89,20 @@ void addEvalCommand(CLI::App& app) {
   command->add_flag("--json", o->json, "Print the report as JSON");
   command->add_flag("--list-defects", o->listDefects,
                     "Also list the flipped faces and the crossing face pairs (face indices in the file's order)");
-  command->add_option("--samples", o->samples, "Random points on each surface, besides the vertices")
+  command->add_option("--samples", o->quality.samples, "Random points on each surface, besides the vertices")
+      ->capture_default_str()
       ->check(within(ranges::kSamples));
-  command->add_option("--seed", o->seed, "Seed of the random samples")->check(within(ranges::kSeed));
-  command->add_option("--coverage", o->coverageFraction, "Covered means within this fraction of the target's diagonal (default 0.01)")
+  command->add_option("--seed", o->quality.seed, "Seed of the random samples")->capture_default_str()->check(within(ranges::kSeed));
+  command->add_option("--coverage", o->quality.coverageFraction, "Covered means within this fraction of the target's diagonal")
+      ->capture_default_str()
       ->check(within(ranges::kCoverage));
   command->callback([o] {
     const WeldedMesh mesh = readMeasuredMesh(o->mesh);
     const std::vector<glm::vec3> source =
         o->source.empty() ? std::vector<glm::vec3>{} : sourcePositions(readMesh(o->source), o->source, mesh, o->mesh);
     const MeasuredTarget target = measuredTarget(o->target);
-    QualityOptions options;
-    options.samples = o->samples;
-    options.seed = o->seed;
-    options.coverageFraction = o->coverageFraction;
     const std::optional<DataReference> data = target.dataReference();
-    const QualityReport report = evaluateQuality(mesh.positions, mesh.triangles, target.measured(), options, source,
+    const QualityReport report = evaluateQuality(mesh.positions, mesh.triangles, target.measured(), o->quality, source,
                                                  data ? &*data : nullptr);
     if (o->json) std::cout << evalJson(report, o->listDefects).dump(2) << "\n";
     else printText(report, *o, mesh, target);
