@@ -76,6 +76,24 @@ inline constexpr double kWinnerGridCellSpacings = 1.5;
 /// cap is hours. resolveParameters() refuses more, naming the option, before anything is allocated.
 inline constexpr double kMaxSelectionsPerPass = 1e9;
 
+/// Neighbourhood cut-off of the learning (eq. 10), 3D and on the sphere alike: rings beyond
+/// sigma times this (sqrt(2 ln 100)) would move by less than 0.01 of the winner's step.
+inline constexpr double kRingCutoffSigmas = 3.0348542587702925;
+/// Selections per batch of the learning when --batch is 0 (automatic): as many as touch about
+/// kAutoBatchMeshShare of the template's vertices with their neighbourhoods, since every
+/// selection of a batch sees the same snapshot of the positions; within kAutoBatchMin and
+/// kAutoBatchMax (a batch's neighbourhoods are held at once: docs/fitting.md, Batches).
+inline constexpr double kAutoBatchMeshShare = 0.5;
+inline constexpr std::size_t kAutoBatchMin = 8;
+inline constexpr std::size_t kAutoBatchMax = 4096;
+/// Margin (ratio) by which a template placed around its target reaches beyond every control
+/// point, seen from the target's centre (the paper's assumption 2: the initial model covers the
+/// target): 10 % leaves room for the points between the rays.
+inline constexpr float kEnclosingMargin = 1.1f;
+/// Target points (count, at most) whose directions the enclosing placement tests, every k-th of
+/// the target's: the margin covers the ones between.
+inline constexpr std::size_t kEnclosingRayPoints = 4000;
+
 /// Size of a primitive target placed inside a mesh template (share of the template's mean
 /// radius, part B.5): inside, every template vertex starts on the outer side of the control
 /// points and can win, and 0.6 keeps the primitive clear of a template's concave parts.

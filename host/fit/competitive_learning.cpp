@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "core/stopwatch.h"
+#include "core/tuning.h"
 #include "fit/fit_kernels.h"
 #include "geometry/ring_neighbourhood.h"
 
@@ -70,7 +71,9 @@ PassStatistics runLearningPass(const LearningContext& context, LearningState& st
     const double eps = schedule.eps(u), sigma = schedule.sigma(u);
     const std::uint32_t rings = ringCutoff(sigma);
     std::size_t size = config.batch;
-    if (size == 0) size = std::clamp<std::size_t>(vertexCount / (2 * expectedNeighbourhood(rings)), 8, 4096);
+    if (size == 0)
+      size = std::clamp(std::size_t(tuning::kAutoBatchMeshShare * double(vertexCount) / double(expectedNeighbourhood(rings))),
+                        tuning::kAutoBatchMin, tuning::kAutoBatchMax);
     size = std::min(size, total - t);
 
     // Steps 3-4: draw control points (feature points included) and find their winners.

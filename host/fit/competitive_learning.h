@@ -44,8 +44,8 @@ struct LearningConfig {
   WinnerRule winnerRule = WinnerRule::SignedDistance;
   bool labels = true;          // anchor/free labels and Psi; off for plain SOM
   std::size_t selections = 0;  // T
-  std::size_t batch = 0;       // 0: adaptive (about half the mesh touched per batch, 8..4096)
-  float zeta = 0.0f, tau = 0.0f, alpha = 0.3f;
+  std::size_t batch = 0;       // 0: adaptive (tuning::kAutoBatchMeshShare of the mesh touched per batch)
+  float zeta = 0.0f, tau = 0.0f, alpha = float(tuning::kAlpha);
 };
 
 /// The mesh as the learning leaves it: positions, labels, and where each vertex last met the target.

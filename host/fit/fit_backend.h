@@ -19,6 +19,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/tuning.h"
+
 namespace sdm {
 
 class MeshTopology;
@@ -46,7 +48,7 @@ struct NeighbourhoodBatch {
   std::vector<std::uint32_t> selection;  // k, ascending within each vertex
   std::vector<float> weight;             // g
   std::vector<std::uint8_t> anchored;    // per touched vertex
-  float alpha = 0.3f;
+  float alpha = float(tuning::kAlpha);
 };
 
 /// Control points grouped by their corresponding face (eq. 3's Omega_m), CSR by face.

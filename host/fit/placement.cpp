@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/tuning.h"
 #include "geometry/triangle_geometry.h"
 #include "geometry/triangle_scene.h"
 
@@ -101,7 +102,7 @@ Similarity encloseTarget(std::span<const glm::vec3> templatePositions, std::span
   double needed = 0.0, fallback = 0.0;
   double templateRadius = 0.0;
   for (const glm::vec3& p : centred) templateRadius = std::max(templateRadius, double(glm::length(p)));
-  const std::size_t stride = std::max<std::size_t>(1, targetPoints.size() / 4000);
+  const std::size_t stride = std::max<std::size_t>(1, targetPoints.size() / tuning::kEnclosingRayPoints);
   for (std::size_t i = 0; i < targetPoints.size(); i += stride) {
     const glm::vec3 d = targetPoints[i] - targetCentre;
     const float distance = glm::length(d);

@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "core/tuning.h"
 #include "primitives/primitives.h"
 
 namespace sdm {
@@ -29,7 +30,7 @@ struct Similarity {
 
 /// The similarity that makes `templatePositions` enclose `targetPoints` (see above).
 Similarity encloseTarget(std::span<const glm::vec3> templatePositions, std::span<const glm::uvec3> templateTriangles,
-                         std::span<const glm::vec3> targetPoints, float margin = 1.1f);
+                         std::span<const glm::vec3> targetPoints, float margin = tuning::kEnclosingMargin);
 
 /// A primitive placed in space: its canonical shape (spec, centred at the origin) and a similarity.
 struct PlacedPrimitive {

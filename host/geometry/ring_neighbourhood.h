@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/tuning.h"
 #include "geometry/mesh_topology.h"
 
 namespace sdm {
@@ -28,8 +29,6 @@ class RingNeighbourhood {
 };
 
 /// The neighbourhood's cut-off for a Gaussian of width sigma (eq. 10): lambda(L) >= 0.01.
-inline std::uint32_t ringCutoff(double sigma) {
-  return static_cast<std::uint32_t>(sigma * 3.0348542587702925);  // sqrt(2 ln 100)
-}
+inline std::uint32_t ringCutoff(double sigma) { return static_cast<std::uint32_t>(sigma * tuning::kRingCutoffSigmas); }
 
 }  // namespace sdm
