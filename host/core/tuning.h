@@ -128,6 +128,17 @@ inline constexpr int kEmbeddingInsertionPasses = 2;
 /// Sweeps (count) over every placed vertex each time the progressive embedding has grown by half:
 /// the coarse levels settle before the finer ones are built on them.
 inline constexpr int kEmbeddingLevelSweeps = 10;
+/// Vertices (count) the progressive embedding has placed before its first level sweeps: a
+/// smaller level is a handful of faces that the insertions' own relaxations settle.
+inline constexpr std::size_t kEmbeddingFirstLevelVertices = 32;
+/// First and longest step (share of the distance to its nearest placed neighbour) tried when the
+/// progressive embedding places a returning vertex beside its parent: well off the parent, yet
+/// inside the region where all its faces are positive; shorter steps are halvings of it.
+inline constexpr double kEmbeddingPlacementStep = 0.3;
+/// Thinness (twice the area over the longest edge squared) below which a template triangle is a
+/// sliver whose own shape makes a poor reference for the embedding: it gets an equilateral one
+/// of its area instead.
+inline constexpr double kReferenceSliverThinness = 1e-3;
 /// Height of a spherical or chart triangle below which it does not count as positive (share of
 /// its longest edge): rounding the positions to float, as the output does, cannot turn over a
 /// triangle this far from flat.

@@ -28,7 +28,7 @@ bool planarEdges(const glm::vec3& a3, const glm::vec3& b3, const glm::vec3& c3, 
   const dvec3 u = e1 / l1, w = glm::cross(n / twice, u);
   edges = dmat2(dvec2(l1, 0.0), dvec2(glm::dot(e2, u), glm::dot(e2, w)));
   const double longest = std::max({l1, glm::length(e2), glm::length(c - b)});
-  return twice > 1e-3 * longest * longest;
+  return twice > tuning::kReferenceSliverThinness * longest * longest;
 }
 
 dmat2 equilateral(double area) {
@@ -71,7 +71,7 @@ class Embedder {
       const EdgeCollapse& c = pm.collapses[i];
       undo(c);
       inserted.push_back(c.removed);
-      if (inserted.size() >= lastRelaxed + lastRelaxed / 2 && inserted.size() >= 32) {
+      if (inserted.size() >= lastRelaxed + lastRelaxed / 2 && inserted.size() >= tuning::kEmbeddingFirstLevelVertices) {
         const auto colours = colourLevel(inserted);
         for (int sweep = 0; sweep < options_.levelSweeps; ++sweep)
           for (const auto& colour : colours)
@@ -179,12 +179,13 @@ class Embedder {
     const double start = glm::length(opening) > 0.0 ? std::atan2(glm::dot(opening, t2), glm::dot(opening, t1)) : 0.0;
     double bestStep = 0.0;
     dvec3 best = base;
-    for (int i = 0; i < tuning::kEmbeddingDirections && bestStep < 0.3 * nearest; ++i) {
+    const double longestStep = tuning::kEmbeddingPlacementStep * nearest;
+    for (int i = 0; i < tuning::kEmbeddingDirections && bestStep < longestStep; ++i) {
       // Alternate around the opening direction: 0, +1, -1, +2, -2, ... steps of the circle.
       const int k = (i + 1) / 2 * (i % 2 ? 1 : -1);
       const double angle = start + 2.0 * M_PI * double(k) / tuning::kEmbeddingDirections;
       const dvec3 d = std::cos(angle) * t1 + std::sin(angle) * t2;
-      for (double step = 0.3 * nearest; step > bestStep && step > 1e-300; step *= 0.5) {
+      for (double step = longestStep; step > bestStep && step > 1e-300; step *= 0.5) {
         sphere_[u] = glm::normalize(base + step * d);
         if (allPositive(u)) {
           bestStep = step;
