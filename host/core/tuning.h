@@ -162,11 +162,12 @@ inline constexpr double kLiftedEpsDecay = 0.9;
 /// about its ring's own energy, so the start's layout is kept while the faces even out.
 inline constexpr double kLiftedPullStrength = 1.0;
 /// Learning rate of the learning on the sphere at its start and its end (dimensionless, eq. 10):
-/// lower than the 3D learning's, since its start is laid out globally already.
+/// lower than the 3D learning's (kEpsStart, kEpsEnd), as it refines a start already laid out on
+/// the sphere (the template's map turned onto the correspondences).
 inline constexpr double kSphereLearningEpsStart = 0.3;
 inline constexpr double kSphereLearningEpsEnd = 0.02;
-/// Neighbourhood width (rings) at the end of the learning on the sphere: the winner and, weakly,
-/// its ring.
+/// Neighbourhood width (rings) at the end of the learning on the sphere: below 1 / kRingCutoffSigmas
+/// (0.33), the winner alone moves.
 inline constexpr double kSphereLearningSigmaEnd = 0.3;
 /// A feature point is drawn like this many ordinary control points (ratio to their mean weight),
 /// in the 3D learning and the learning on the sphere alike: its vertex is pulled there often.
