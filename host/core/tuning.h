@@ -147,9 +147,9 @@ inline constexpr double kPositiveHeightShare = 1e-5;
 /// of it (about 78 degrees): beyond, the chart stretches the ring too much and each face is
 /// measured in a chart of its own.
 inline constexpr double kCommonChartCosine = 0.2;
-/// Weight (share of the ring's mean face energy) of the sphere-side shape term of the relaxation
-/// on the target: an equilateral reference at this weight keeps spherical triangles from going
-/// flat, so that later moves have room, without steering the fit.
+/// Weight of the sphere-side shape term of the relaxation on the target (share of the ring's mean
+/// reference area, which weighs each face's energy): an equilateral reference at this weight keeps
+/// spherical triangles from going flat, so that later moves have room.
 inline constexpr double kSphereShapeWeight = 0.01;
 /// Regularization eps of the relaxation on the target (dimensionless, as det J): it starts at
 /// kLiftedEpsStart, so that a face turned against the target costs much but finitely and gets
