@@ -22,11 +22,12 @@ namespace sdm {
 
 struct QualityOptions {
   std::size_t samples = tuning::kQualitySamples;     // random points on each surface, besides its vertices
-  std::uint64_t seed = 1;                           // the same seed gives the same figures
+  std::uint64_t seed = 1;                            // the same seed gives the same figures
   double coverageFraction = tuning::kCoverageShare;  // of the target's diagonal: what counts as "covered"
   // How far a control point looks for its face in error D. 0: the fitter's reach, energyReach()
-  // (fit/energy_minimization.h), so the figure matches the fit log. The paper's unbounded search (the diagonal) is slow and lets points outside a
-  // vertex match faces across the shape; see docs/metrics.md.
+  // (fit/energy_minimization.h), so the figure matches the fit log. The paper's unbounded search
+  // (the diagonal) is slow and lets points outside a vertex match faces across the shape; see
+  // docs/metrics.md.
   double errorDMaxDistance = 0.0;
 };
 

@@ -45,7 +45,8 @@ double errorD(const MeshTopology& topology, const FaceCorrespondences& correspon
 }
 
 float energyReach(const TargetSurface& target) {
-  return float(tuning::kEnergyReachSpacings) * target.meanControlSpacing() + float(tuning::kEnergyReachShare) * target.diagonal();
+  return float(tuning::kEnergyReachSpacings) * target.meanControlSpacing() +
+         float(tuning::kEnergyReachShare) * target.diagonal();
 }
 
 EnergySweep energySweep(const MeshTopology& topology, std::span<const glm::uvec3> triangles, const TargetSurface& target,

@@ -92,7 +92,9 @@ void addEvalCommand(CLI::App& app) {
   command->add_option("--samples", o->quality.samples, "Random points on each surface, besides the vertices")
       ->capture_default_str()
       ->check(within(ranges::kSamples));
-  command->add_option("--seed", o->quality.seed, "Seed of the random samples")->capture_default_str()->check(within(ranges::kSeed));
+  command->add_option("--seed", o->quality.seed, "Seed of the random samples")
+      ->capture_default_str()
+      ->check(within(ranges::kSeed));
   command->add_option("--coverage", o->quality.coverageFraction, "Covered means within this fraction of the target's diagonal")
       ->capture_default_str()
       ->check(within(ranges::kCoverage));
